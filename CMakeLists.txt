@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.16)
+project(agtrack VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AGTRACK_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(AGTRACK_BUILD_TESTS "Build unit and scenario tests" ON)
+option(AGTRACK_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+
+# Warnings apply to our own targets only (see agtrack_warnings below).
+add_library(agtrack_warnings INTERFACE)
+target_compile_options(agtrack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(AGTRACK_WERROR)
+  target_compile_options(agtrack_warnings INTERFACE -Werror)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+# Debian ships OpenCVConfig.cmake only in the libopencv-dev metapackage (all of OpenCV); the
+# three component -dev packages we install have headers and libraries but no config file.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+if(NOT OpenCV_FOUND)
+  find_path(OpenCV_INCLUDE_DIRS opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  set(OpenCV_LIBS)
+  foreach(comp core imgproc imgcodecs)
+    find_library(OpenCV_${comp}_LIBRARY opencv_${comp} REQUIRED)
+    list(APPEND OpenCV_LIBS ${OpenCV_${comp}_LIBRARY})
+  endforeach()
+  message(STATUS "OpenCV (components): ${OpenCV_INCLUDE_DIRS}")
+endif()
+foreach(mod poses kinematics obs config io serialization system)
+  find_package(mrpt-${mod} 2.5 REQUIRED)
+endforeach()
+
+add_subdirectory(lib)
+add_subdirectory(app)
+
+if(AGTRACK_BUILD_TESTS OR AGTRACK_BUILD_BENCHMARKS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,23 @@
+file(GLOB_RECURSE AGTRACK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+
+# config/default.ini is compiled in, so `agtrack run` works without a config argument and the
+# embedded default can never drift from the shipped file.
+set(AGTRACK_DEFAULT_INI ${PROJECT_SOURCE_DIR}/config/default.ini)
+set(AGTRACK_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_default_config.cpp)
+add_custom_command(
+  OUTPUT ${AGTRACK_EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${AGTRACK_DEFAULT_INI} -DOUTPUT=${AGTRACK_EMBED_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
+  DEPENDS ${AGTRACK_DEFAULT_INI} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
+  COMMENT "Embedding config/default.ini")
+
+add_library(agtrack ${AGTRACK_SOURCES} ${AGTRACK_EMBED_CPP})
+target_include_directories(agtrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(agtrack PUBLIC AGTRACK_VERSION="${PROJECT_VERSION}")
+target_link_libraries(agtrack
+  PUBLIC Eigen3::Eigen
+  PRIVATE agtrack_warnings NLopt::nlopt ${OpenCV_LIBS}
+          mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
+          mrpt::system)
+target_include_directories(agtrack SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,48 @@
+#pragma once
+// The controller interface of the closed loop: one call per control period.
+
+#include <string>
+#include <vector>
+
+#include "agtrack/model/types.hpp"
+#include "agtrack/reference/reference.hpp"
+
+namespace agtrack {
+
+/// What a controller sees at step k. References are valid for the duration of the call.
+struct ControlContext {
+  int k = 0;                         ///< step index
+  double t = 0.0;                    ///< time of step k [s]
+  double period = 0.02;              ///< control period T [s]
+  Pose2 pose = Pose2::Zero();        ///< measured AMR pose (heading wrapped)
+  ReferenceSample reference;         ///< the reference at t, as received
+  const Reference* preview_source = nullptr;  ///< for a full preview; null = current state only
+  Twist2 last_command = Twist2::Zero();       ///< command applied at step k-1
+};
+
+/// Per-step diagnostics every controller fills (zeros where a field does not apply).
+struct ControlDiagnostics {
+  Twist2 u_feedback = Twist2::Zero();      ///< u_m: the feedback part
+  Twist2 u_feedforward = Twist2::Zero();   ///< u_d: the disturbance compensation (u = u_m - u_d)
+  double d_hat = 0.0;                      ///< disturbance estimate
+  double solve_time_s = 0.0;
+  int solver_status = 0;  ///< 0 = ok / not applicable; see mpc/solver.hpp for the codes
+  int iterations = 0;
+  double cost = 0.0;
+  Twist2 slack = Twist2::Zero();  ///< relaxing factor gamma(k|k)
+  int fallback_rung = 0;          ///< 0 = none
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Computes the command u(k) (before plant saturation) and its diagnostics.
+  virtual Twist2 compute(const ControlContext& context, ControlDiagnostics& diagnostics) = 0;
+  /// Called after the plant has moved: the measured pose at k+1 and the command actually applied
+  /// at k (after saturation). Observers use it; the default does nothing.
+  virtual void observe(const ControlContext& /*context*/, const Twist2& /*applied*/,
+                       const Pose2& /*next_pose*/) {}
+  virtual std::string name() const = 0;
+};
+
+}  // namespace agtrack

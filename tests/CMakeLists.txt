@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(AGTRACK_TEST_LIBS agtrack agtrack_warnings GTest::gtest
+    mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
+    mrpt::system NLopt::nlopt ${OpenCV_LIBS})
+
+function(agtrack_test_target name glob)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${glob})
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${AGTRACK_TEST_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(${name} PRIVATE
+    AGTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AGTRACK_APP_PATH="$<TARGET_FILE:agtrack_app>")
+  add_dependencies(${name} agtrack_app)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+if(AGTRACK_BUILD_TESTS)
+  agtrack_test_target(agtrack_unit_tests ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+  agtrack_test_target(agtrack_scenario_tests ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*_test.cpp)
+endif()
+
+if(AGTRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB_RECURSE bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*_bench.cpp)
+  if(bench_sources)
+    add_executable(agtrack_bench ${bench_sources})
+    target_link_libraries(agtrack_bench PRIVATE ${AGTRACK_TEST_LIBS} benchmark::benchmark
+                                                benchmark::benchmark_main)
+    target_include_directories(agtrack_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+  endif()
+endif()
