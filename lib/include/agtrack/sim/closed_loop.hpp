@@ -1,0 +1,40 @@
+#pragma once
+// The fixed-period closed loop: measure, control, saturate, disturb, step the plant, record.
+
+#include <functional>
+#include <vector>
+
+#include "agtrack/control/controller.hpp"
+#include "agtrack/reference/reference.hpp"
+#include "agtrack/sim/plant.hpp"
+
+namespace agtrack {
+
+/// Everything recorded at step k (time t = k T), before the plant moves.
+struct StepRecord {
+  double t = 0.0;
+  Pose2 pose = Pose2::Zero();      ///< AMR ground truth
+  Pose2 odometry = Pose2::Zero();  ///< AMR dead reckoning
+  Twist2 odometry_velocity = Twist2::Zero();
+  ReferenceSample reference;
+  Twist2 command = Twist2::Zero();  ///< controller output u
+  Twist2 applied = Twist2::Zero();  ///< after saturation
+  bool saturated = false;
+  Eigen::Vector3d error = Eigen::Vector3d::Zero();  ///< [e_long, e_lat, e_theta] (ref frame)
+  double position_error = 0.0;
+  double disturbance = 0.0;  ///< true scalar disturbance d(k) (0 when disabled)
+  ControlDiagnostics diagnostics;
+};
+
+struct LoopOptions {
+  double period_s = 0.02;
+  double duration_s = 60.0;
+  /// Called about every 1 % of the run with the fraction done; may be empty.
+  std::function<void(double)> progress;
+};
+
+/// Runs the loop for round(duration / period) steps and returns one record per step.
+std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Reference& reference,
+                                      Controller& controller, DiffDrivePlant& plant);
+
+}  // namespace agtrack

@@ -1,0 +1,361 @@
+#include "agtrack/io/config.hpp"
+
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "agtrack/io/options.hpp"
+
+namespace agtrack {
+
+std::string_view embeddedDefaultConfig();  // generated from config/default.ini
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::string mapKey(const std::string& section, const std::string& key) {
+  return lower(section) + "." + lower(key);
+}
+
+[[noreturn]] void fail(const std::string& what, const std::string& message) {
+  throw ConfigError(what + ": " + message);
+}
+
+// Splits "a b, c" into tokens on blanks and commas.
+std::vector<std::string> tokens(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text) {
+    if (c == ' ' || c == '\t' || c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+std::string stripBrackets(const std::string& text, const std::string& what) {
+  std::string t = trim(text);
+  const bool open = !t.empty() && t.front() == '[', close = !t.empty() && t.back() == ']';
+  if (open != close) fail(what, "'" + text + "' has an unbalanced bracket");
+  return open ? t.substr(1, t.size() - 2) : t;
+}
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+void checkRange(double x, const OptionDef& def, const std::string& what,
+                const std::string& text) {
+  const bool below = def.min_exclusive ? x <= def.min : x < def.min;
+  if (below || x > def.max) {
+    fail(what, "value '" + text + "' is out of range (expected " + describeExpected(def) + ")");
+  }
+}
+
+// Validates `text` for `def`; throws ConfigError naming `what`.
+void validateValue(const OptionDef& def, const std::string& text, const std::string& what) {
+  if (text.empty()) {
+    if (def.optional) return;
+    fail(what, "empty value (expected " + describeExpected(def) + ")");
+  }
+  switch (def.kind) {
+    case OptionKind::kDouble:
+      checkRange(parseNumber(text, what), def, what, text);
+      break;
+    case OptionKind::kInt:
+      checkRange(parseInteger(text, what), def, what, text);
+      break;
+    case OptionKind::kBool:
+      parseBool(text, what);
+      break;
+    case OptionKind::kString:
+      break;
+    case OptionKind::kChoice:
+      if (std::find(def.choices.begin(), def.choices.end(), lower(text)) == def.choices.end()) {
+        fail(what, "'" + text + "' is not " + describeExpected(def));
+      }
+      break;
+    case OptionKind::kVector: {
+      const Eigen::VectorXd v = parseVector(text, what);
+      if (def.rows > 0 && v.size() != def.rows) {
+        fail(what, "'" + text + "' has " + std::to_string(v.size()) + " entries, expected " +
+                       describeExpected(def));
+      }
+      for (double x : v) checkRange(x, def, what, text);
+      break;
+    }
+    case OptionKind::kMatrix: {
+      const Eigen::MatrixXd m = parseMatrix(text, what);
+      if (m.rows() != def.rows || m.cols() != def.cols) {
+        fail(what, "'" + text + "' is " + std::to_string(m.rows()) + "x" +
+                       std::to_string(m.cols()) + ", expected " + describeExpected(def));
+      }
+      for (double x : m.reshaped()) checkRange(x, def, what, text);
+      break;
+    }
+  }
+}
+
+std::vector<std::string> keysOf(const std::string& section) {
+  std::vector<std::string> out;
+  for (const auto& d : optionDefinitions()) {
+    if (d.section == section) out.push_back(d.key);
+  }
+  return out;
+}
+
+std::vector<std::string> allSections() {
+  std::vector<std::string> out;
+  for (const auto& d : optionDefinitions()) {
+    if (std::find(out.begin(), out.end(), d.section) == out.end()) out.push_back(d.section);
+  }
+  return out;
+}
+
+std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string m = closestMatch(lower(word), candidates);
+  return m.empty() ? "" : " (did you mean '" + m + "'?)";
+}
+
+}  // namespace
+
+double parseNumber(const std::string& text, const std::string& what) {
+  const std::string t = trim(text);
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size()) {
+    fail(what, "'" + text + "' is not a number");
+  }
+  if (!std::isfinite(x) || errno == ERANGE) fail(what, "'" + text + "' is not a finite number");
+  return x;
+}
+
+int parseInteger(const std::string& text, const std::string& what) {
+  const std::string t = trim(text);
+  errno = 0;
+  char* end = nullptr;
+  const long x = std::strtol(t.c_str(), &end, 10);
+  if (t.empty() || end != t.c_str() + t.size()) {
+    fail(what, "'" + text + "' is not an integer");
+  }
+  if (errno == ERANGE || x > 2147483647L || x < -2147483647L) {
+    fail(what, "'" + text + "' is too large");
+  }
+  return static_cast<int>(x);
+}
+
+bool parseBool(const std::string& text, const std::string& what) {
+  const std::string t = lower(trim(text));
+  if (t == "true" || t == "1" || t == "yes") return true;
+  if (t == "false" || t == "0" || t == "no") return false;
+  fail(what, "'" + text + "' is not a boolean (expected true or false)");
+}
+
+Eigen::VectorXd parseVector(const std::string& text, const std::string& what) {
+  const std::string inner = stripBrackets(text, what);
+  if (inner.find(';') != std::string::npos) {
+    fail(what, "'" + text + "' has ';' but a vector was expected");
+  }
+  const auto items = tokens(inner);
+  if (items.empty()) fail(what, "'" + text + "' is an empty vector");
+  Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
+  for (size_t i = 0; i < items.size(); ++i) v(static_cast<Eigen::Index>(i)) = parseNumber(items[i], what);
+  return v;
+}
+
+Eigen::MatrixXd parseMatrix(const std::string& text, const std::string& what) {
+  const std::string t = trim(text);
+  if (t.empty() || t.front() != '[' || t.back() != ']') {
+    fail(what, "'" + text + "' is not a matrix (expected [a b; c d])");
+  }
+  std::vector<Eigen::VectorXd> rows;
+  std::stringstream ss(t.substr(1, t.size() - 2));
+  std::string row;
+  while (std::getline(ss, row, ';')) rows.push_back(parseVector(row, what));
+  for (const auto& r : rows) {
+    if (r.size() != rows.front().size()) fail(what, "'" + text + "' has rows of unequal length");
+  }
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.front().size());
+  for (size_t i = 0; i < rows.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+  return m;
+}
+
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const size_t d = editDistance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+Config::Config(std::string source) : source_(std::move(source)) {
+  for (const auto& d : optionDefinitions()) values_[mapKey(d.section, d.key)] = d.default_value;
+}
+
+Config Config::fromFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open config file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(path + ": read error");
+  return fromText(ss.str(), path);
+}
+
+Config Config::embeddedDefault() {
+  return fromText(std::string(embeddedDefaultConfig()), "<embedded config/default.ini>");
+}
+
+// MRPT's ini reader treats a whole-line `// a = b` comment as a key; drop comment lines first.
+std::string withoutCommentLines(const std::string& text) {
+  std::stringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    const std::string t = trim(line);
+    const bool comment = t.rfind("//", 0) == 0 || t.rfind('#', 0) == 0 || t.rfind(';', 0) == 0;
+    out += comment ? "" : line;
+    out += '\n';  // keep line numbers stable
+  }
+  return out;
+}
+
+Config Config::fromText(const std::string& text, const std::string& source) {
+  Config cfg(source);
+  mrpt::config::CConfigFileMemory ini(withoutCommentLines(text));
+  std::vector<std::string> sections;
+  ini.getAllSections(sections);
+  const auto known_sections = allSections();
+  for (const auto& section : sections) {
+    const std::string sec = lower(section);
+    if (sec.empty()) {
+      std::vector<std::string> keys;
+      ini.getAllKeys(section, keys);
+      if (keys.empty()) continue;
+      throw ConfigError(source + ": key '" + keys.front() + "' appears before any [section]");
+    }
+    if (std::find(known_sections.begin(), known_sections.end(), sec) == known_sections.end()) {
+      throw ConfigError(source + ": unknown section [" + section + "]" +
+                        suggestion(section, known_sections));
+    }
+    std::vector<std::string> keys;
+    ini.getAllKeys(section, keys);
+    for (const auto& key : keys) {
+      cfg.assign(sec, key, trim(ini.read_string(section, key, "")),
+                 source + " [" + section + "] " + key);
+    }
+  }
+  return cfg;
+}
+
+void Config::assign(const std::string& section, const std::string& key, const std::string& value,
+                    const std::string& where) {
+  const OptionDef* def = findOption(section, key);
+  if (!def) {
+    throw ConfigError(where + ": unknown key in section [" + section + "]" +
+                      suggestion(key, keysOf(lower(section))));
+  }
+  validateValue(*def, value, where);
+  values_[mapKey(section, key)] = def->kind == OptionKind::kChoice ? lower(value) : value;
+}
+
+void Config::set(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  const auto dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+    throw ConfigError("--set '" + assignment + "': expected section.key=value");
+  }
+  const std::string section = lower(trim(assignment.substr(0, dot)));
+  const std::string key = trim(assignment.substr(dot + 1, eq - dot - 1));
+  const auto known = allSections();
+  if (std::find(known.begin(), known.end(), section) == known.end()) {
+    throw ConfigError("--set '" + assignment + "': unknown section [" + section + "]" +
+                      suggestion(section, known));
+  }
+  assign(section, key, trim(assignment.substr(eq + 1)), "--set " + section + "." + key);
+  overrides_.push_back(assignment);
+}
+
+const std::string& Config::raw(const std::string& section, const std::string& key) const {
+  const auto it = values_.find(mapKey(section, key));
+  if (it == values_.end()) {
+    throw std::logic_error("agtrack: option " + section + "." + key + " is not registered");
+  }
+  return it->second;
+}
+
+bool Config::isSet(const std::string& section, const std::string& key) const {
+  return !raw(section, key).empty();
+}
+
+double Config::getDouble(const std::string& s, const std::string& k) const {
+  return parseNumber(raw(s, k), s + "." + k);
+}
+int Config::getInt(const std::string& s, const std::string& k) const {
+  return parseInteger(raw(s, k), s + "." + k);
+}
+bool Config::getBool(const std::string& s, const std::string& k) const {
+  return parseBool(raw(s, k), s + "." + k);
+}
+std::string Config::getString(const std::string& s, const std::string& k) const {
+  return raw(s, k);
+}
+Eigen::VectorXd Config::getVector(const std::string& s, const std::string& k) const {
+  return parseVector(raw(s, k), s + "." + k);
+}
+Eigen::MatrixXd Config::getMatrix(const std::string& s, const std::string& k) const {
+  return parseMatrix(raw(s, k), s + "." + k);
+}
+
+std::string Config::effectiveIni() const {
+  std::ostringstream o;
+  o << "// agtrack effective configuration (every option; defaults filled in)\n"
+    << "// source: " << source_ << "\n";
+  for (const auto& ov : overrides_) o << "// override: --set " << ov << "\n";
+  std::string section;
+  for (const auto& d : optionDefinitions()) {
+    if (d.section != section) {
+      section = d.section;
+      o << "\n// " << sectionHelp(section) << "\n[" << section << "]\n";
+    }
+    o << d.key << " = " << raw(d.section, d.key) << "  // " << d.help << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace agtrack

@@ -1,0 +1,123 @@
+#include "options_table.hpp"
+
+namespace agtrack {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+OptionDef base(const char* s, const char* k, OptionKind kind, const char* def, const char* help) {
+  OptionDef d;
+  d.section = s;
+  d.key = k;
+  d.kind = kind;
+  d.default_value = def;
+  d.help = help;
+  return d;
+}
+
+OptionDef number(const char* s, const char* k, const char* def, const char* help,
+                 double lo = -kInf, double hi = kInf, bool lo_exclusive = false) {
+  OptionDef d = base(s, k, OptionKind::kDouble, def, help);
+  d.min = lo;
+  d.max = hi;
+  d.min_exclusive = lo_exclusive;
+  return d;
+}
+
+OptionDef positive(const char* s, const char* k, const char* def, const char* help) {
+  return number(s, k, def, help, 0.0, kInf, true);
+}
+
+OptionDef integer(const char* s, const char* k, const char* def, const char* help, double lo,
+                  double hi) {
+  OptionDef d = base(s, k, OptionKind::kInt, def, help);
+  d.min = lo;
+  d.max = hi;
+  return d;
+}
+
+OptionDef boolean(const char* s, const char* k, const char* def, const char* help) {
+  return base(s, k, OptionKind::kBool, def, help);
+}
+
+OptionDef choice(const char* s, const char* k, const char* def, const char* help,
+                 std::vector<std::string> choices) {
+  OptionDef d = base(s, k, OptionKind::kChoice, def, help);
+  d.choices = std::move(choices);
+  return d;
+}
+
+void addSimulation(std::vector<OptionDef>& t) {
+  t.push_back(positive("simulation", "period_s", "0.02", "control period T [s] (paper: 0.02)"));
+  t.push_back(positive("simulation", "duration_s", "60", "simulated time [s]"));
+  t.push_back(integer("simulation", "seed", "1",
+                      "seed of every random draw (noise); same seed, same output", 0, 2147483647));
+}
+
+void addRobot(std::vector<OptionDef>& t) {
+  t.push_back(number("robot", "x0", "0.4", "initial x [m]"));
+  t.push_back(number("robot", "y0", "0.1", "initial y [m]"));
+  t.push_back(number("robot", "theta0_deg", "0", "initial heading [deg]"));
+  t.push_back(positive("robot", "v_max", "0.7", "linear speed limit |v| [m/s] (QBot 2: 0.7)"));
+  t.push_back(positive("robot", "w_max", "3.14159", "turn rate limit |w| [rad/s] (QBot 2: pi)"));
+  t.push_back(number("robot", "delay_s", "0",
+                     "transport delay of velocity commands [s] (0.5 ms resolution)", 0, 10));
+  t.push_back(number("robot", "lag_tau_s", "0",
+                     "time constant of the first-order velocity response [s] (0 = none)", 0, 10));
+  t.push_back(boolean("robot", "odometry_noise", "false",
+                      "random walk of the true pose away from odometry (wheel slip)"));
+  t.push_back(number("robot", "noise_xy_std_m_per_sqrt_s", "0.002",
+                     "position random-walk intensity, world x and y [m/sqrt(s)]", 0, 10));
+  t.push_back(number("robot", "noise_phi_std_rad_per_sqrt_s", "0.002",
+                     "heading random-walk intensity [rad/sqrt(s)]", 0, 10));
+  t.push_back(number("robot", "noise_xy_bias_mps", "0", "position drift, world x and y [m/s]"));
+  t.push_back(number("robot", "noise_phi_bias_radps", "0", "heading drift [rad/s]"));
+}
+
+void addReference(std::vector<OptionDef>& t) {
+  t.push_back(choice("reference", "type", "circle", "trajectory generator",
+                     {"circle", "lemniscate", "line", "s_curve"}));
+  t.push_back(number("reference", "x0", "0", "start x [m] (circle, line, s_curve)"));
+  t.push_back(number("reference", "y0", "0", "start y [m] (circle, line, s_curve)"));
+  t.push_back(number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)"));
+  t.push_back(number("reference", "v", "0.08", "speed v_r [m/s] (circle, line; s_curve mean)"));
+  t.push_back(number("reference", "w", "0.1", "turn rate w_r [rad/s] (circle)"));
+  t.push_back(positive("reference", "lemniscate_half_width_m", "1.0",
+                       "half width of the figure-8 [m]"));
+  t.push_back(positive("reference", "lemniscate_period_s", "60", "time for one figure-8 [s]"));
+  t.push_back(number("reference", "lemniscate_rotation_deg", "0", "rotation of the figure-8 [deg]"));
+  t.push_back(number("reference", "lemniscate_center_x", "0", "figure-8 centre x [m]"));
+  t.push_back(number("reference", "lemniscate_center_y", "0", "figure-8 centre y [m]"));
+  t.push_back(number("reference", "s_curve_dv", "0.05", "speed oscillation amplitude [m/s]", 0));
+  t.push_back(positive("reference", "s_curve_speed_period_s", "20", "speed oscillation period [s]"));
+  t.push_back(number("reference", "s_curve_amplitude_m", "0.5", "lateral amplitude [m]", 0));
+  t.push_back(positive("reference", "s_curve_wavelength_m", "4", "wavelength along the path [m]"));
+}
+
+void addController(std::vector<OptionDef>& t) {
+  t.push_back(choice("controller", "type", "kanayama", "tracking controller", {"kanayama"}));
+  t.push_back(number("kanayama", "kx", "2", "longitudinal gain [1/s]", 0));
+  t.push_back(number("kanayama", "ky", "60", "lateral gain [1/m^2]", 0));
+  t.push_back(number("kanayama", "ktheta", "6", "heading gain [1/m]", 0));
+}
+
+void addOutputs(std::vector<OptionDef>& t) {
+  t.push_back(number("metrics", "steady_state_start_s", "30",
+                     "start of the steady-state window for the *_ss metrics [s]", 0));
+  t.push_back(boolean("output", "rawlog", "true", "write run.rawlog (MRPT observations-only)"));
+}
+
+}  // namespace
+
+std::vector<OptionDef> buildOptionTable() {
+  std::vector<OptionDef> t;
+  addSimulation(t);
+  addRobot(t);
+  addReference(t);
+  addController(t);
+  addOutputs(t);
+  return t;
+}
+
+}  // namespace agtrack

@@ -1,0 +1,134 @@
+#include "agtrack/io/run_output.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace agtrack {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+CsvColumn col(const char* name, const char* help, std::function<double(const StepRecord&)> f) {
+  return CsvColumn{name, help, std::move(f)};
+}
+
+std::vector<CsvColumn> buildColumns() {
+  using R = const StepRecord&;
+  return {
+      col("t", "time [s]", [](R r) { return r.t; }),
+      col("x", "AMR ground-truth x [m]", [](R r) { return r.pose(0); }),
+      col("y", "AMR ground-truth y [m]", [](R r) { return r.pose(1); }),
+      col("theta", "AMR ground-truth heading [rad]", [](R r) { return r.pose(2); }),
+      col("x_r", "reference x [m]", [](R r) { return r.reference.x; }),
+      col("y_r", "reference y [m]", [](R r) { return r.reference.y; }),
+      col("theta_r", "reference heading [rad]", [](R r) { return r.reference.theta; }),
+      col("v_r", "reference speed [m/s]", [](R r) { return r.reference.v; }),
+      col("w_r", "reference turn rate [rad/s]", [](R r) { return r.reference.w; }),
+      col("v", "applied linear velocity command [m/s]", [](R r) { return r.applied(0); }),
+      col("w", "applied angular velocity command [rad/s]", [](R r) { return r.applied(1); }),
+      col("v_cmd", "controller output before saturation [m/s]", [](R r) { return r.command(0); }),
+      col("w_cmd", "controller output before saturation [rad/s]",
+          [](R r) { return r.command(1); }),
+      col("saturated", "1 when the command hit v_max or w_max", [](R r) { return r.saturated; }),
+      col("e_long", "longitudinal error, reference frame [m]", [](R r) { return r.error(0); }),
+      col("e_lat", "lateral error, reference frame [m]", [](R r) { return r.error(1); }),
+      col("e_theta", "heading error theta - theta_r [rad]", [](R r) { return r.error(2); }),
+      col("e_pos", "position error |p - p_r| [m]", [](R r) { return r.position_error; }),
+      col("x_odo", "AMR odometry x [m]", [](R r) { return r.odometry(0); }),
+      col("y_odo", "AMR odometry y [m]", [](R r) { return r.odometry(1); }),
+      col("theta_odo", "AMR odometry heading [rad]", [](R r) { return r.odometry(2); }),
+      col("z_uav", "UAV altitude [m] (0 for planar references)", [](R r) { return r.reference.z; }),
+      col("d", "true scalar disturbance d(k) (0 when disabled)", [](R r) { return r.disturbance; }),
+      col("d_hat", "observer estimate of d(k) (0 when off)",
+          [](R r) { return r.diagnostics.d_hat; }),
+      col("u_m_v", "feedback part u_m, linear [m/s]", [](R r) { return r.diagnostics.u_feedback(0); }),
+      col("u_m_w", "feedback part u_m, angular [rad/s]",
+          [](R r) { return r.diagnostics.u_feedback(1); }),
+      col("u_d_v", "feed-forward u_d, linear [m/s] (u = u_m - u_d)",
+          [](R r) { return r.diagnostics.u_feedforward(0); }),
+      col("u_d_w", "feed-forward u_d, angular [rad/s]",
+          [](R r) { return r.diagnostics.u_feedforward(1); }),
+      col("solve_time_s", "MPC solve time [s] (0 for other controllers)",
+          [](R r) { return r.diagnostics.solve_time_s; }),
+      col("solver_status", "solver status code (0 = ok; see doc/outputs.md)",
+          [](R r) { return r.diagnostics.solver_status; }),
+      col("iterations", "solver evaluations", [](R r) { return r.diagnostics.iterations; }),
+      col("cost", "optimal MPC cost", [](R r) { return r.diagnostics.cost; }),
+      col("slack_v", "relaxing factor gamma(k|k), linear", [](R r) { return r.diagnostics.slack(0); }),
+      col("slack_w", "relaxing factor gamma(k|k), angular",
+          [](R r) { return r.diagnostics.slack(1); }),
+      col("fallback", "fallback rung taken (0 = none)",
+          [](R r) { return r.diagnostics.fallback_rung; }),
+  };
+}
+
+}  // namespace
+
+const std::vector<CsvColumn>& csvColumns() {
+  static const std::vector<CsvColumn> kColumns = buildColumns();
+  return kColumns;
+}
+
+std::string renderCsv(const std::vector<StepRecord>& records) {
+  const auto& cols = csvColumns();
+  std::string out;
+  out.reserve(records.size() * cols.size() * 12);
+  for (size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + cols[i].name;
+  out += '\n';
+  char buf[32];
+  for (const auto& r : records) {
+    for (size_t i = 0; i < cols.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%.10g", cols[i].value(r));
+      if (i) out += ',';
+      out += buf;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error(path + ": cannot open for writing");
+    f << text;
+    f.flush();
+    if (!f) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error(path + ": write failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot rename from " + tmp + ": " + ec.message());
+}
+
+void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& records,
+                     const Metrics& metrics, const std::string& effective_ini,
+                     bool write_rawlog) {
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create output folder: " + ec.message());
+  const fs::path dir(out_dir);
+  // Stale outputs of an earlier run must not survive next to a new, partial one.
+  for (const char* name : {"metrics.json", "run.csv", "run.rawlog", "config.ini"}) {
+    fs::remove(dir / name, ec);
+  }
+  writeFileAtomically((dir / "config.ini").string(), effective_ini);
+  writeFileAtomically((dir / "run.csv").string(), renderCsv(records));
+  if (write_rawlog) {
+    const std::string tmp = (dir / "run.rawlog.tmp").string();
+    writeRunRawlog(tmp, records, effective_ini);
+    fs::rename(tmp, dir / "run.rawlog", ec);
+    if (ec) throw std::runtime_error((dir / "run.rawlog").string() + ": " + ec.message());
+  }
+  // metrics.json last: its presence marks a complete run.
+  writeFileAtomically((dir / "metrics.json").string(), metrics.toJson());
+}
+
+}  // namespace agtrack

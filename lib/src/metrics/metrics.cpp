@@ -1,0 +1,92 @@
+#include "agtrack/metrics/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace agtrack {
+
+double Metrics::get(const std::string& name) const {
+  for (const auto& [k, v] : values_) {
+    if (k == name) return v;
+  }
+  throw std::out_of_range("metric '" + name + "' was not computed for this run");
+}
+
+bool Metrics::has(const std::string& name) const {
+  return std::any_of(values_.begin(), values_.end(),
+                     [&](const auto& kv) { return kv.first == name; });
+}
+
+std::string Metrics::toJson() const {
+  std::ostringstream o;
+  o << std::setprecision(17) << "{\n";
+  for (size_t i = 0; i < values_.size(); ++i) {
+    o << "  \"" << values_[i].first << "\": ";
+    if (std::isfinite(values_[i].second)) {
+      o << values_[i].second;
+    } else {
+      o << "null";  // JSON has no NaN/inf
+    }
+    o << (i + 1 < values_.size() ? ",\n" : "\n");
+  }
+  o << "}\n";
+  return o.str();
+}
+
+namespace {
+
+struct ErrorSums {
+  double pos2 = 0, lat2 = 0, lon2 = 0, head2 = 0, pos_max = 0;
+  int n = 0;
+  void add(const StepRecord& r) {
+    pos2 += r.position_error * r.position_error;
+    lon2 += r.error(0) * r.error(0);
+    lat2 += r.error(1) * r.error(1);
+    head2 += r.error(2) * r.error(2);
+    pos_max = std::max(pos_max, r.position_error);
+    ++n;
+  }
+  void write(Metrics& m, const std::string& suffix) const {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    auto rms = [&](double s) { return n > 0 ? std::sqrt(s / n) : nan; };
+    m.add("rms_position_error_m" + suffix, rms(pos2));
+    m.add("max_position_error_m" + suffix, n > 0 ? pos_max : nan);
+    m.add("rms_lateral_error_m" + suffix, rms(lat2));
+    m.add("rms_longitudinal_error_m" + suffix, rms(lon2));
+    m.add("rms_heading_error_rad" + suffix, rms(head2));
+  }
+};
+
+}  // namespace
+
+Metrics trackingMetrics(const std::vector<StepRecord>& records, double period_s,
+                        double steady_state_start_s) {
+  ErrorSums all, steady;
+  double effort = 0.0, variation = 0.0;
+  int saturated = 0;
+  for (size_t i = 0; i < records.size(); ++i) {
+    const StepRecord& r = records[i];
+    all.add(r);
+    if (r.t >= steady_state_start_s - 1e-9) steady.add(r);
+    effort += r.applied.squaredNorm() * period_s;
+    if (i > 0) variation += (r.applied - records[i - 1].applied).lpNorm<1>();
+    saturated += r.saturated ? 1 : 0;
+  }
+  Metrics m;
+  m.add("steps", static_cast<double>(records.size()));
+  m.add("duration_s", static_cast<double>(records.size()) * period_s);
+  m.add("steady_state_start_s", steady_state_start_s);
+  m.add("steady_state_steps", steady.n);
+  all.write(m, "");
+  steady.write(m, "_ss");
+  m.add("control_effort", effort);
+  m.add("control_variation", variation);
+  m.add("saturated_steps", saturated);
+  return m;
+}
+
+}  // namespace agtrack

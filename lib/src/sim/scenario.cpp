@@ -1,0 +1,99 @@
+#include "agtrack/sim/scenario.hpp"
+
+#include <cmath>
+
+#include "agtrack/control/kanayama.hpp"
+
+namespace agtrack {
+
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+Pose2 startPose(const Config& c, const std::string& section) {
+  return {c.getDouble(section, "x0"), c.getDouble(section, "y0"),
+          c.getDouble(section, "theta0_deg") * kDegToRad};
+}
+
+}  // namespace
+
+std::unique_ptr<Reference> buildReference(const Config& c) {
+  const std::string type = c.getString("reference", "type");
+  const Pose2 start = startPose(c, "reference");
+  const double v = c.getDouble("reference", "v");
+  if (type == "circle") {
+    if (c.getDouble("reference", "w") == 0.0) {
+      throw ConfigError(c.source() + " [reference] w = 0: a circle needs a non-zero turn rate "
+                        "(use type = line for a straight path)");
+    }
+    return std::make_unique<CircleReference>(start, v, c.getDouble("reference", "w"));
+  }
+  if (type == "line") return std::make_unique<LineReference>(start, v);
+  if (type == "lemniscate") {
+    return std::make_unique<LemniscateReference>(
+        Eigen::Vector2d(c.getDouble("reference", "lemniscate_center_x"),
+                        c.getDouble("reference", "lemniscate_center_y")),
+        c.getDouble("reference", "lemniscate_half_width_m"),
+        c.getDouble("reference", "lemniscate_period_s"),
+        c.getDouble("reference", "lemniscate_rotation_deg") * kDegToRad);
+  }
+  // s_curve: the speed must stay positive, or the heading of eq. 2 is undefined.
+  const double dv = c.getDouble("reference", "s_curve_dv");
+  if (!(v > dv)) {
+    throw ConfigError(c.source() + " [reference] s_curve needs v > s_curve_dv (v = " +
+                      std::to_string(v) + ", s_curve_dv = " + std::to_string(dv) +
+                      "): the speed must stay positive");
+  }
+  return std::make_unique<SCurveReference>(start, v, dv,
+                                           c.getDouble("reference", "s_curve_speed_period_s"),
+                                           c.getDouble("reference", "s_curve_amplitude_m"),
+                                           c.getDouble("reference", "s_curve_wavelength_m"));
+}
+
+std::unique_ptr<Controller> buildController(const Config& c) {
+  KanayamaGains g;
+  g.kx = c.getDouble("kanayama", "kx");
+  g.ky = c.getDouble("kanayama", "ky");
+  g.ktheta = c.getDouble("kanayama", "ktheta");
+  return std::make_unique<KanayamaController>(g);
+}
+
+Scenario buildScenario(const Config& c) {
+  Scenario s;
+  s.loop.period_s = c.getDouble("simulation", "period_s");
+  s.loop.duration_s = c.getDouble("simulation", "duration_s");
+  if (s.loop.duration_s < s.loop.period_s) {
+    throw ConfigError(c.source() + " [simulation] duration_s must be at least period_s");
+  }
+  PlantOptions& p = s.plant;
+  p.initial_pose = startPose(c, "robot");
+  p.v_max = c.getDouble("robot", "v_max");
+  p.w_max = c.getDouble("robot", "w_max");
+  p.delay_s = c.getDouble("robot", "delay_s");
+  p.lag_tau_s = c.getDouble("robot", "lag_tau_s");
+  p.odometry_noise = c.getBool("robot", "odometry_noise");
+  p.xy_std_m_per_sqrt_s = c.getDouble("robot", "noise_xy_std_m_per_sqrt_s");
+  p.phi_std_rad_per_sqrt_s = c.getDouble("robot", "noise_phi_std_rad_per_sqrt_s");
+  p.xy_bias_mps = c.getDouble("robot", "noise_xy_bias_mps");
+  p.phi_bias_radps = c.getDouble("robot", "noise_phi_bias_radps");
+  p.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
+  s.reference = buildReference(c);
+  s.controller = buildController(c);
+  s.steady_state_start_s = c.getDouble("metrics", "steady_state_start_s");
+  if (s.steady_state_start_s >= s.loop.duration_s) {
+    throw ConfigError(c.source() + " [metrics] steady_state_start_s must be below duration_s");
+  }
+  return s;
+}
+
+RunOutcome runScenario(const Config& config, const std::function<void(double)>& progress) {
+  Scenario s = buildScenario(config);
+  s.loop.progress = progress;
+  DiffDrivePlant plant(s.plant, s.loop.period_s);
+  RunOutcome out;
+  out.records = runClosedLoop(s.loop, *s.reference, *s.controller, plant);
+  out.metrics = trackingMetrics(out.records, s.loop.period_s, s.steady_state_start_s);
+  return out;
+}
+
+}  // namespace agtrack
