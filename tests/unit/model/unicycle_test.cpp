@@ -48,7 +48,10 @@ TEST_P(UnicycleJacobian, MatchesCentralDifferencesOnRandomInputs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, UnicycleJacobian,
-                         ::testing::Values(Integration::kEuler, Integration::kExactArc));
+                         ::testing::Values(Integration::kEuler, Integration::kExactArc),
+                         [](const auto& param_info) {
+                           return param_info.param == Integration::kEuler ? "Euler" : "ExactArc";
+                         });
 
 TEST(Unicycle, EulerStepIsPaperEquation1) {
   const Pose2 x{1.0, 2.0, 0.3};

@@ -1,0 +1,33 @@
+// Closed-loop scenarios with asserted metrics.
+#include <gtest/gtest.h>
+
+#include "agtrack/io/config.hpp"
+#include "agtrack/sim/scenario.hpp"
+
+namespace agtrack {
+namespace {
+
+TEST(BaselineScenario, KanayamaTracksTheDefaultCircle) {
+  const Config c = Config::embeddedDefault();
+  const RunOutcome run = runScenario(c);
+  const double ss = run.metrics.get("rms_position_error_m_ss");
+  std::printf("kanayama, default circle: rms position error %.4f mm overall, %.4f mm steady\n",
+              run.metrics.get("rms_position_error_m") * 1e3, ss * 1e3);
+  EXPECT_LT(ss, 1e-3);  // 1 mm: without disturbance the baseline converges
+  EXPECT_LT(run.metrics.get("max_position_error_m_ss"), 2e-3);
+}
+
+TEST(BaselineScenario, KanayamaTracksTheOtherGenerators) {
+  for (const char* type : {"lemniscate", "line", "s_curve"}) {
+    Config c = Config::embeddedDefault();
+    c.set(std::string("reference.type=") + type);
+    c.set("reference.v=0.3");
+    const RunOutcome run = runScenario(c);
+    const double ss = run.metrics.get("rms_position_error_m_ss");
+    std::printf("kanayama, %s: steady-state rms position error %.4f mm\n", type, ss * 1e3);
+    EXPECT_LT(ss, 5e-3) << type;
+  }
+}
+
+}  // namespace
+}  // namespace agtrack

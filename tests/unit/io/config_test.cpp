@@ -1,0 +1,154 @@
+#include "agtrack/io/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "agtrack/io/options.hpp"
+
+namespace agtrack {
+namespace {
+
+// Expects `f` to throw ConfigError whose message contains every fragment.
+template <typename F>
+void expectConfigError(F&& f, std::initializer_list<const char*> fragments) {
+  try {
+    f();
+    FAIL() << "no ConfigError thrown";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    for (const char* frag : fragments) {
+      EXPECT_NE(msg.find(frag), std::string::npos) << "message '" << msg << "' lacks '" << frag
+                                                   << "'";
+    }
+  }
+}
+
+Config load(const std::string& text) { return Config::fromText(text, "test.ini"); }
+
+TEST(Config, EmbeddedDefaultLoadsAndMatchesTheShippedFile) {
+  const Config c = Config::embeddedDefault();
+  EXPECT_DOUBLE_EQ(c.getDouble("simulation", "period_s"), 0.02);
+  EXPECT_DOUBLE_EQ(c.getDouble("robot", "x0"), 0.4);
+  const Config shipped = Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/default.ini");
+  // Compare everything but the "source:" line.
+  auto body = [](const std::string& s) { return s.substr(s.find('\n', s.find("source:"))); };
+  EXPECT_EQ(body(c.effectiveIni()), body(shipped.effectiveIni()));
+}
+
+TEST(Config, EveryShippedConfigLoads) {
+  for (const char* name : {"default.ini", "paper_circle.ini"}) {
+    EXPECT_NO_THROW(Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/" + name))
+        << name;
+  }
+}
+
+TEST(Config, MissingFileIsAnErrorNamingThePath) {
+  expectConfigError([] { Config::fromFile("/nonexistent/agtrack.ini"); },
+                    {"/nonexistent/agtrack.ini", "cannot open"});
+}
+
+TEST(Config, UnknownSectionSuggestsTheClosestOne) {
+  expectConfigError([] { load("[simulaton]\nperiod_s = 0.01\n"); },
+                    {"test.ini", "unknown section [simulaton]", "did you mean 'simulation'"});
+}
+
+TEST(Config, UnknownKeySuggestsTheClosestOne) {
+  expectConfigError([] { load("[robot]\nvmax = 1\n"); },
+                    {"test.ini [robot] vmax", "unknown key", "did you mean 'v_max'"});
+}
+
+TEST(Config, MalformedNumbersAreRejected) {
+  expectConfigError([] { load("[robot]\nv_max = abc\n"); }, {"[robot] v_max", "'abc'", "number"});
+  expectConfigError([] { load("[robot]\nv_max = 0.5m\n"); }, {"'0.5m'", "not a number"});
+  expectConfigError([] { load("[robot]\nv_max = nan\n"); }, {"'nan'", "finite"});
+  expectConfigError([] { load("[robot]\nv_max = 1 # comment\n"); }, {"not a number"});
+}
+
+TEST(Config, NonIntegerForAnIntegerIsRejected) {
+  expectConfigError([] { load("[simulation]\nseed = 3.7\n"); },
+                    {"[simulation] seed", "'3.7'", "not an integer"});
+}
+
+TEST(Config, OutOfRangeNamesTheExpectedRange) {
+  expectConfigError([] { load("[simulation]\nperiod_s = 0\n"); },
+                    {"period_s", "out of range", "> 0"});
+  expectConfigError([] { load("[robot]\ndelay_s = 11\n"); }, {"delay_s", "in [0, 10]"});
+}
+
+TEST(Config, EmptyValueIsRejected) {
+  expectConfigError([] { load("[robot]\nv_max =\n"); }, {"v_max", "empty value"});
+}
+
+TEST(Config, ChoiceMustBeKnown) {
+  expectConfigError([] { load("[reference]\ntype = spiral\n"); },
+                    {"[reference] type", "'spiral'", "one of: circle lemniscate line s_curve"});
+}
+
+TEST(Config, BooleansAreStrict) {
+  expectConfigError([] { load("[output]\nrawlog = maybe\n"); }, {"rawlog", "boolean"});
+  EXPECT_FALSE(load("[output]\nrawlog = false\n").getBool("output", "rawlog"));
+}
+
+TEST(Config, KeyBeforeAnySectionIsRejected) {
+  expectConfigError([] { load("period_s = 0.1\n[simulation]\n"); }, {"before any [section]"});
+}
+
+TEST(Config, InlineCommentsDefinesAndCaseInsensitiveKeysWork) {
+  const Config c = load(
+      "// a comment line with = sign\n@define SPEED 0.3\n[Reference]\nV = ${SPEED}  // inline\n");
+  EXPECT_DOUBLE_EQ(c.getDouble("reference", "v"), 0.3);
+}
+
+TEST(Config, OverridesAreValidatedAndRecorded) {
+  Config c = load("[robot]\nv_max = 0.5\n");
+  c.set("robot.v_max=0.25");
+  EXPECT_DOUBLE_EQ(c.getDouble("robot", "v_max"), 0.25);
+  ASSERT_EQ(c.overrides().size(), 1u);
+  EXPECT_NE(c.effectiveIni().find("--set robot.v_max=0.25"), std::string::npos);
+  expectConfigError([&] { c.set("robot.v_max"); }, {"expected section.key=value"});
+  expectConfigError([&] { c.set("robt.v_max=1"); }, {"unknown section", "did you mean 'robot'"});
+  expectConfigError([&] { c.set("robot.v_max=fast"); }, {"--set robot.v_max", "'fast'"});
+}
+
+TEST(Config, EffectiveIniLoadsBackToTheSameValues) {
+  Config c = load("[robot]\nv_max = 0.33\n[reference]\ntype = lemniscate\n");
+  c.set("simulation.seed=42");
+  const Config back = Config::fromText(c.effectiveIni(), "effective.ini");
+  EXPECT_DOUBLE_EQ(back.getDouble("robot", "v_max"), 0.33);
+  EXPECT_EQ(back.getString("reference", "type"), "lemniscate");
+  EXPECT_EQ(back.getInt("simulation", "seed"), 42);
+  for (const auto& d : optionDefinitions()) {
+    EXPECT_EQ(back.isSet(d.section, d.key), c.isSet(d.section, d.key)) << d.key;
+  }
+}
+
+TEST(ValueParsers, VectorsAndMatricesHaveStrictShapes) {
+  EXPECT_EQ(parseVector("[1 2 3]", "v").size(), 3);
+  EXPECT_EQ(parseVector("1, 2", "v").size(), 2);
+  const Eigen::MatrixXd m = parseMatrix("[1 2; 3 4]", "m");
+  EXPECT_EQ(m.rows(), 2);
+  EXPECT_DOUBLE_EQ(m(1, 0), 3.0);
+  EXPECT_THROW(parseMatrix("[1 2; 3]", "m"), ConfigError);
+  EXPECT_THROW(parseMatrix("1 2; 3 4", "m"), ConfigError);
+  EXPECT_THROW(parseVector("[1 2", "v"), ConfigError);
+  EXPECT_THROW(parseVector("[]", "v"), ConfigError);
+  EXPECT_THROW(parseVector("[1 x]", "v"), ConfigError);
+}
+
+TEST(ClosestMatch, FindsNearMissesOnly) {
+  EXPECT_EQ(closestMatch("perod_s", {"period_s", "duration_s"}), "period_s");
+  EXPECT_EQ(closestMatch("zzzzzz", {"period_s", "duration_s"}), "");
+}
+
+TEST(OptionsReference, ListsEveryOption) {
+  const std::string md = optionsReferenceMarkdown();
+  for (const auto& d : optionDefinitions()) {
+    EXPECT_NE(md.find("| `" + d.key + "` |"), std::string::npos) << d.key;
+  }
+}
+
+}  // namespace
+}  // namespace agtrack
