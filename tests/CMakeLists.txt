@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)  # tests build truncated rawlogs
 include(GoogleTest)
 
 set(AGTRACK_TEST_LIBS agtrack agtrack_warnings GTest::gtest
     mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
-    mrpt::system NLopt::nlopt ${OpenCV_LIBS})
+    mrpt::system NLopt::nlopt ${OpenCV_LIBS} ZLIB::ZLIB)
 
 function(agtrack_test_target name glob)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${glob})

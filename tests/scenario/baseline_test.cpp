@@ -31,3 +31,20 @@ TEST(BaselineScenario, KanayamaTracksTheOtherGenerators) {
 
 }  // namespace
 }  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(ReplayScenario, KanayamaTracksTheRealSenaLoop) {
+  Config c = Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/dataset_sena_loop.ini");
+  const RunOutcome run = runScenario(c);
+  const double rms = run.metrics.get("rms_position_error_m");
+  std::printf("kanayama, SENA loop replay: rms position error %.3f mm, feasible after retime %g\n",
+              rms * 1e3, run.metrics.get("reference_feasible"));
+  EXPECT_EQ(run.metrics.get("steps"), 7500);
+  EXPECT_LT(rms, 0.01);
+  EXPECT_FALSE(run.warnings.empty());  // the 1.3 m/s log had to be slowed down: said so
+}
+
+}  // namespace
+}  // namespace agtrack

@@ -8,6 +8,7 @@
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/io/options.hpp"
+#include "agtrack/io/path_loader.hpp"
 #include "agtrack/io/run_output.hpp"
 #include "agtrack/sim/scenario.hpp"
 
@@ -77,6 +78,7 @@ int runCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome run = runScenario(config, progress);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& w : run.warnings) err << "agtrack: warning: " << w << "\n";
   writeRunOutputs(out_dir, run.records, run.metrics, config.effectiveIni(),
                   config.getBool("output", "rawlog"));
   out << "agtrack: " << run.records.size() << " steps simulated in " << std::fixed
@@ -105,7 +107,7 @@ Usage:
   agtrack --help | -h      This text.
   agtrack --version        Version.
 
-Exit codes: 0 success, 1 runtime failure, 2 usage or configuration error.
+Exit codes: 0 success, 1 runtime failure, 2 usage, configuration or input-data error.
 )";
 }
 
@@ -132,6 +134,9 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
     return kExitUsage;
   } catch (const ConfigError& e) {
     err << "agtrack: config error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const DataError& e) {
+    err << "agtrack: input data error: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::invalid_argument& e) {
     err << "agtrack: invalid setting: " << e.what() << "\n";

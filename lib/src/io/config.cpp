@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -235,7 +236,9 @@ Config Config::fromFile(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw ConfigError(path + ": read error");
-  return fromText(ss.str(), path);
+  Config cfg = fromText(ss.str(), path);
+  cfg.base_dir_ = std::filesystem::path(path).parent_path().string();
+  return cfg;
 }
 
 Config Config::embeddedDefault() {
@@ -249,6 +252,11 @@ std::string withoutCommentLines(const std::string& text) {
   while (std::getline(in, line)) {
     const std::string t = trim(line);
     const bool comment = t.rfind("//", 0) == 0 || t.rfind('#', 0) == 0 || t.rfind(';', 0) == 0;
+    // `key = // note` leaves the value empty; MRPT would keep "// note" as the value.
+    const auto eq = line.find('=');
+    if (!comment && eq != std::string::npos && trim(line.substr(eq + 1)).rfind("//", 0) == 0) {
+      line = line.substr(0, eq + 1);
+    }
     out += comment ? "" : line;
     out += '\n';  // keep line numbers stable
   }
@@ -309,6 +317,15 @@ void Config::set(const std::string& assignment) {
   }
   assign(section, key, trim(assignment.substr(eq + 1)), "--set " + section + "." + key);
   overrides_.push_back(assignment);
+  from_command_line_.push_back(mapKey(section, key));
+}
+
+std::string Config::getPath(const std::string& section, const std::string& key) const {
+  const std::string& v = raw(section, key);
+  const bool cli = std::find(from_command_line_.begin(), from_command_line_.end(),
+                             mapKey(section, key)) != from_command_line_.end();
+  if (v.empty() || cli || base_dir_.empty() || std::filesystem::path(v).is_absolute()) return v;
+  return (std::filesystem::path(base_dir_) / v).lexically_normal().string();
 }
 
 const std::string& Config::raw(const std::string& section, const std::string& key) const {

@@ -61,6 +61,8 @@ void addRobot(std::vector<OptionDef>& t) {
   t.push_back(number("robot", "theta0_deg", "0", "initial heading [deg]"));
   t.push_back(positive("robot", "v_max", "0.7", "linear speed limit |v| [m/s] (QBot 2: 0.7)"));
   t.push_back(positive("robot", "w_max", "3.14159", "turn rate limit |w| [rad/s] (QBot 2: pi)"));
+  t.push_back(positive("robot", "a_max", "1.0",
+                       "acceleration the robot can follow [m/s^2] (reference feasibility check)"));
   t.push_back(number("robot", "delay_s", "0",
                      "transport delay of velocity commands [s] (0.5 ms resolution)", 0, 10));
   t.push_back(number("robot", "lag_tau_s", "0",
@@ -75,9 +77,31 @@ void addRobot(std::vector<OptionDef>& t) {
   t.push_back(number("robot", "noise_phi_bias_radps", "0", "heading drift [rad/s]"));
 }
 
+void addRecordedReference(std::vector<OptionDef>& t) {
+  OptionDef file = base("reference", "file", OptionKind::kString, "",
+                        "recorded path (rawlog, text); relative to the config file's folder");
+  file.optional = true;
+  t.push_back(file);
+  OptionDef label = base("reference", "label", OptionKind::kString, "",
+                         "rawlog sensor label of the pose stream (\"\" = SF odometry, or the only "
+                         "stream); a run's own run.rawlog: UAV_POSE");
+  label.optional = true;
+  t.push_back(label);
+  t.push_back(number("reference", "text_rate_hz", "0",
+                     "sample rate of 'x y phi' text rows [Hz] (0 = rows carry t)", 0));
+  t.push_back(positive("reference", "max_gap_s", "2", "largest time step allowed between entries [s]"));
+  t.push_back(number("reference", "smoothing_s", "0",
+                     "std. deviation of the Gaussian smoothing of recorded positions [s] (0 = none)", 0, 60));
+  t.push_back(boolean("reference", "translate_to_start", "false",
+                      "shift a recorded path so it starts at (x0, y0)"));
+  t.push_back(boolean("reference", "retime_to_limits", "false",
+                      "slow a recorded path down uniformly until it respects the robot limits"));
+}
+
 void addReference(std::vector<OptionDef>& t) {
-  t.push_back(choice("reference", "type", "circle", "trajectory generator",
-                     {"circle", "lemniscate", "line", "s_curve"}));
+  t.push_back(choice("reference", "type", "circle",
+                     "trajectory generator, or a recorded path (rawlog, text)",
+                     {"circle", "lemniscate", "line", "s_curve", "rawlog", "text"}));
   t.push_back(number("reference", "x0", "0", "start x [m] (circle, line, s_curve)"));
   t.push_back(number("reference", "y0", "0", "start y [m] (circle, line, s_curve)"));
   t.push_back(number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)"));
@@ -93,6 +117,7 @@ void addReference(std::vector<OptionDef>& t) {
   t.push_back(positive("reference", "s_curve_speed_period_s", "20", "speed oscillation period [s]"));
   t.push_back(number("reference", "s_curve_amplitude_m", "0.5", "lateral amplitude [m]", 0));
   t.push_back(positive("reference", "s_curve_wavelength_m", "4", "wavelength along the path [m]"));
+  addRecordedReference(t);
 }
 
 void addController(std::vector<OptionDef>& t) {

@@ -1,5 +1,6 @@
 #include "agtrack/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "agtrack/control/kanayama.hpp"
@@ -17,8 +18,9 @@ Pose2 startPose(const Config& c, const std::string& section) {
 
 }  // namespace
 
-std::unique_ptr<Reference> buildReference(const Config& c) {
+std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::string>& warnings) {
   const std::string type = c.getString("reference", "type");
+  if (type == "rawlog" || type == "text") return buildRecordedReference(c, warnings);
   const Pose2 start = startPose(c, "reference");
   const double v = c.getDouble("reference", "v");
   if (type == "circle") {
@@ -58,6 +60,27 @@ std::unique_ptr<Controller> buildController(const Config& c) {
   return std::make_unique<KanayamaController>(g);
 }
 
+namespace {
+
+// Reports (and, when asked, removes by slowing down) what the robot cannot follow.
+void checkRecordedFeasibility(const Config& c, SampledReference& ref, Scenario& s) {
+  const double v_max = s.plant.v_max, w_max = s.plant.w_max, a_max = c.getDouble("robot", "a_max");
+  const double dt = s.loop.period_s;
+  FeasibilityReport r = ref.checkFeasibility(v_max, w_max, a_max, dt);
+  if (!r.feasible() && c.getBool("reference", "retime_to_limits")) {
+    const double factor = std::max({1.0, r.peak_speed / v_max, r.peak_turn_rate / w_max,
+                                    std::sqrt(r.peak_accel / a_max)}) * 1.01;
+    ref.retime(factor);
+    s.warnings.push_back("reference " + r.summary() + "; slowed down by a factor " +
+                         std::to_string(factor) + " (reference.retime_to_limits)");
+    r = ref.checkFeasibility(v_max, w_max, a_max, dt);
+  }
+  if (!r.feasible()) s.warnings.push_back("reference " + r.summary());
+  s.feasibility = r;
+}
+
+}  // namespace
+
 Scenario buildScenario(const Config& c) {
   Scenario s;
   s.loop.period_s = c.getDouble("simulation", "period_s");
@@ -77,7 +100,14 @@ Scenario buildScenario(const Config& c) {
   p.xy_bias_mps = c.getDouble("robot", "noise_xy_bias_mps");
   p.phi_bias_radps = c.getDouble("robot", "noise_phi_bias_radps");
   p.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
-  s.reference = buildReference(c);
+  s.reference = buildReference(c, s.warnings);
+  if (auto* rec = dynamic_cast<SampledReference*>(s.reference.get())) {
+    checkRecordedFeasibility(c, *rec, s);
+    if (rec->duration() < s.loop.duration_s) {
+      s.warnings.push_back("the recorded reference ends at t = " + std::to_string(rec->duration()) +
+                           " s, before simulation.duration_s; the target then stands still");
+    }
+  }
   s.controller = buildController(c);
   s.steady_state_start_s = c.getDouble("metrics", "steady_state_start_s");
   if (s.steady_state_start_s >= s.loop.duration_s) {
@@ -93,6 +123,14 @@ RunOutcome runScenario(const Config& config, const std::function<void(double)>& 
   RunOutcome out;
   out.records = runClosedLoop(s.loop, *s.reference, *s.controller, plant);
   out.metrics = trackingMetrics(out.records, s.loop.period_s, s.steady_state_start_s);
+  if (s.feasibility.samples > 0) {
+    out.metrics.add("reference_feasible", s.feasibility.feasible());
+    out.metrics.add("reference_speed_violations", s.feasibility.speed_violations);
+    out.metrics.add("reference_turn_violations", s.feasibility.turn_violations);
+    out.metrics.add("reference_accel_violations", s.feasibility.accel_violations);
+    out.metrics.add("reference_duration_s", s.reference->duration());
+  }
+  out.warnings = std::move(s.warnings);
   return out;
 }
 

@@ -34,6 +34,9 @@ class Config {
   std::string getString(const std::string& section, const std::string& key) const;
   Eigen::VectorXd getVector(const std::string& section, const std::string& key) const;
   Eigen::MatrixXd getMatrix(const std::string& section, const std::string& key) const;
+  /// A path option: relative values from a file resolve against that file's folder, values from
+  /// --set against the working directory.
+  std::string getPath(const std::string& section, const std::string& key) const;
   /// False for an optional option left empty.
   bool isSet(const std::string& section, const std::string& key) const;
 
@@ -51,6 +54,8 @@ class Config {
   const std::string& raw(const std::string& section, const std::string& key) const;
 
   std::string source_;
+  std::string base_dir_;  // folder of the config file ("" for text)
+  std::vector<std::string> from_command_line_;  // "section.key" set by --set
   std::map<std::string, std::string> values_;  // "section.key" (lower case) -> raw text
   std::vector<std::string> overrides_;
 };

@@ -9,6 +9,7 @@
 #include "agtrack/io/config.hpp"
 #include "agtrack/metrics/metrics.hpp"
 #include "agtrack/reference/reference.hpp"
+#include "agtrack/reference/sampled_reference.hpp"
 #include "agtrack/sim/closed_loop.hpp"
 #include "agtrack/sim/plant.hpp"
 
@@ -20,16 +21,23 @@ struct Scenario {
   std::unique_ptr<Reference> reference;
   std::unique_ptr<Controller> controller;
   double steady_state_start_s = 0.0;
+  std::vector<std::string> warnings;  ///< repairs and feasibility findings, for the user
+  FeasibilityReport feasibility;      ///< of a recorded reference (samples = 0 otherwise)
 };
 
 /// Builds every component from `config`. Throws ConfigError for inconsistent settings.
 Scenario buildScenario(const Config& config);
-std::unique_ptr<Reference> buildReference(const Config& config);
+/// The configured reference; recorded paths (rawlog, text) append their repairs to `warnings`.
+std::unique_ptr<Reference> buildReference(const Config& config, std::vector<std::string>& warnings);
+/// A recorded path (reference.type = rawlog or text) as a reference.
+std::unique_ptr<SampledReference> buildRecordedReference(const Config& config,
+                                                        std::vector<std::string>& warnings);
 std::unique_ptr<Controller> buildController(const Config& config);
 
 struct RunOutcome {
   std::vector<StepRecord> records;
   Metrics metrics;
+  std::vector<std::string> warnings;
 };
 
 /// Builds and runs the scenario; `progress` (may be empty) gets the fraction done.
