@@ -98,6 +98,15 @@ void addRecordedReference(std::vector<OptionDef>& t) {
                       "slow a recorded path down uniformly until it respects the robot limits"));
 }
 
+void addBroadcast(std::vector<OptionDef>& t) {
+  t.push_back(number("reference", "broadcast_rate_hz", "0",
+                     "rate at which the AMR receives the UAV state [Hz] (0 = every step)", 0));
+  t.push_back(number("reference", "broadcast_latency_s", "0",
+                     "age of a received UAV state [s]", 0, 10));
+  t.push_back(boolean("reference", "extrapolate", "true",
+                      "predict a received state forward to the current time (eq. 2)"));
+}
+
 void addReference(std::vector<OptionDef>& t) {
   t.push_back(choice("reference", "type", "circle",
                      "trajectory generator, or a recorded path (rawlog, text)",
@@ -118,6 +127,7 @@ void addReference(std::vector<OptionDef>& t) {
   t.push_back(number("reference", "s_curve_amplitude_m", "0.5", "lateral amplitude [m]", 0));
   t.push_back(positive("reference", "s_curve_wavelength_m", "4", "wavelength along the path [m]"));
   addRecordedReference(t);
+  addBroadcast(t);
 }
 
 void addController(std::vector<OptionDef>& t) {

@@ -41,6 +41,8 @@ std::vector<CsvColumn> buildColumns() {
       col("y_odo", "AMR odometry y [m]", [](R r) { return r.odometry(1); }),
       col("theta_odo", "AMR odometry heading [rad]", [](R r) { return r.odometry(2); }),
       col("z_uav", "UAV altitude [m] (0 for planar references)", [](R r) { return r.reference.z; }),
+      col("reference_age_s", "age of the UAV state the controller used [s]",
+          [](R r) { return r.reference_age_s; }),
       col("d", "true scalar disturbance d(k) (0 when disabled)", [](R r) { return r.disturbance; }),
       col("d_hat", "observer estimate of d(k) (0 when off)",
           [](R r) { return r.diagnostics.d_hat; }),

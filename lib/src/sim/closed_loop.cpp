@@ -1,5 +1,6 @@
 #include "agtrack/sim/closed_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "agtrack/model/tracking_error.hpp"
@@ -15,6 +16,7 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
   ctx.period = options.period_s;
   ctx.preview_source = &reference;
   const int progress_every = std::max(1, n / 100);
+  const ReferenceLink link(reference, options.broadcast);
   for (int k = 0; k < n; ++k) {
     StepRecord rec;
     rec.t = k * options.period_s;
@@ -25,7 +27,8 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
     ctx.k = k;
     ctx.t = rec.t;
     ctx.pose = rec.pose;
-    ctx.reference = rec.reference;
+    ctx.reference = link.received(rec.t);
+    rec.reference_age_s = rec.t - link.messageTime(rec.t);
     rec.command = controller.compute(ctx, rec.diagnostics);
     rec.applied = plant.saturate(rec.command);
     rec.saturated = rec.applied != rec.command;

@@ -88,6 +88,9 @@ Scenario buildScenario(const Config& c) {
   if (s.loop.duration_s < s.loop.period_s) {
     throw ConfigError(c.source() + " [simulation] duration_s must be at least period_s");
   }
+  s.loop.broadcast.rate_hz = c.getDouble("reference", "broadcast_rate_hz");
+  s.loop.broadcast.latency_s = c.getDouble("reference", "broadcast_latency_s");
+  s.loop.broadcast.extrapolate = c.getBool("reference", "extrapolate");
   PlantOptions& p = s.plant;
   p.initial_pose = startPose(c, "robot");
   p.v_max = c.getDouble("robot", "v_max");

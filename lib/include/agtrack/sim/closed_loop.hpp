@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "agtrack/control/controller.hpp"
+#include "agtrack/reference/broadcast.hpp"
 #include "agtrack/reference/reference.hpp"
 #include "agtrack/sim/plant.hpp"
 
@@ -16,7 +17,8 @@ struct StepRecord {
   Pose2 pose = Pose2::Zero();      ///< AMR ground truth
   Pose2 odometry = Pose2::Zero();  ///< AMR dead reckoning
   Twist2 odometry_velocity = Twist2::Zero();
-  ReferenceSample reference;
+  ReferenceSample reference;  ///< the true reference at t (metrics use it)
+  double reference_age_s = 0.0;  ///< t minus the time stamp of the message the AMR used
   Twist2 command = Twist2::Zero();  ///< controller output u
   Twist2 applied = Twist2::Zero();  ///< after saturation
   bool saturated = false;
@@ -29,6 +31,8 @@ struct StepRecord {
 struct LoopOptions {
   double period_s = 0.02;
   double duration_s = 60.0;
+  /// How the AMR receives the reference (rate, latency); ideal by default.
+  BroadcastOptions broadcast;
   /// Called about every 1 % of the run with the fraction done; may be empty.
   std::function<void(double)> progress;
 };
