@@ -104,6 +104,8 @@ Usage:
       Progress is printed on stderr unless --quiet.
   agtrack options
       Print the reference of every configuration option (Markdown).
+  agtrack columns
+      Print the run.csv column reference (Markdown).
   agtrack --help | -h      This text.
   agtrack --version        Version.
 
@@ -126,6 +128,10 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (cmd == "run") return runCommand(args, out, err);
     if (cmd == "options") {
       out << optionsReferenceMarkdown();
+      return kExitOk;
+    }
+    if (cmd == "columns") {
+      out << csvColumnsMarkdown();
       return kExitOk;
     }
     throw UsageError("unknown command '" + cmd + "' (see agtrack --help)");

@@ -20,6 +20,9 @@ struct CsvColumn {
 /// The run.csv columns in order. The first 11 are fixed: t,x,y,theta,x_r,y_r,theta_r,v_r,w_r,v,w.
 const std::vector<CsvColumn>& csvColumns();
 
+/// The column reference (Markdown table) generated from csvColumns().
+std::string csvColumnsMarkdown();
+
 /// Files of a run, written into a staging name and renamed into place only when every one has
 /// been written, so a failure never leaves a truncated file posing as a result.
 struct RunFiles {
