@@ -1,5 +1,6 @@
 #include "observer/pole_placement.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <complex>

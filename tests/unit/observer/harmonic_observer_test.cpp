@@ -1,0 +1,181 @@
+#include "agtrack/observer/harmonic_observer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "agtrack/model/unicycle.hpp"
+
+namespace agtrack {
+namespace {
+
+constexpr double kT = 0.02;
+
+template <typename F>
+std::string invalidArgumentMessage(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Three well separated harmonics (1, 3.5 and 7 rad/s; the last one decaying).
+Exosystem threeHarmonics() {
+  return Exosystem({harmonicFromFrequency(1.0, 0.0, kT, {1.0, 0.0}, {0.5, 0.0}),
+                    harmonicFromFrequency(3.5, 0.0, kT, {0.3, 0.6}, {0.0, 0.4}),
+                    harmonicFromFrequency(7.0, 0.2, kT, {0.5, -0.5}, {0.3, 0.3})});
+}
+
+double spectralRadiusOf(const Eigen::MatrixXd& A) { return A.eigenvalues().cwiseAbs().maxCoeff(); }
+
+TEST(ObserverOptions, DefaultsAreValid) { EXPECT_NO_THROW(ObserverOptions{}.validate()); }
+
+TEST(ObserverOptions, ValidateNamesTheOptionValueAndRule) {
+  ObserverOptions o;
+  o.process_std = -1.0;
+  EXPECT_EQ(invalidArgumentMessage([&] { o.validate(); }),
+            "observer.process_std = -1: must be finite and >= 0");
+  o = {};
+  o.measurement_std = 0.0;
+  EXPECT_EQ(invalidArgumentMessage([&] { o.validate(); }),
+            "observer.measurement_std = 0: must be finite and > 0");
+  o = {};
+  o.initial_std = std::nan("");
+  EXPECT_NE(invalidArgumentMessage([&] { o.validate(); }).find("observer.initial_std = nan"),
+            std::string::npos);
+  o = {};
+  o.pole_radius = 1.0;
+  EXPECT_EQ(invalidArgumentMessage([&] { o.validate(); }),
+            "observer.pole_radius = 1: must be in (0, 1): the estimation error decays like "
+            "pole_radius^k");
+  o.pole_radius = 0.0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  // The constructor validates too.
+  EXPECT_THROW(HarmonicObserver(threeHarmonics(), 2, o), std::invalid_argument);
+  EXPECT_NE(
+      invalidArgumentMessage([] { HarmonicObserver(threeHarmonics(), 0); }).find("output_dim"),
+      std::string::npos);
+}
+
+TEST(CheckObservable, AcceptsPaperBlocksAndSeparatedHarmonics) {
+  EXPECT_NO_THROW(checkObservable(Exosystem(paperDisturbanceBlocks({0.1, 0.0})), kT));
+  EXPECT_NO_THROW(checkObservable(threeHarmonics()));
+  EXPECT_NO_THROW(checkObservable(Exosystem({})));
+}
+
+TEST(CheckObservable, RefusesZeroOutputRowNamingTheBlock) {
+  auto blocks = paperDisturbanceBlocks({0.1, 0.0});
+  blocks[3].M.setZero();
+  const std::string msg = invalidArgumentMessage([&] { checkObservable(Exosystem(blocks)); });
+  EXPECT_EQ(msg.rfind("disturbance.block 4: M = [0, 0]", 0), 0u) << msg;
+  EXPECT_THROW(HarmonicObserver(Exosystem(blocks), 2), std::invalid_argument);
+}
+
+TEST(CheckObservable, RefusesDuplicateFrequencyNamingBothBlocks) {
+  std::vector<HarmonicBlock> blocks;
+  for (double omega : {3.0, 1.0, 5.0, 1.0}) {
+    blocks.push_back(harmonicFromFrequency(omega, 0.0, kT, {1.0, 0.0}, {1.0, 0.0}));
+  }
+  const std::string msg = invalidArgumentMessage([&] { checkObservable(Exosystem(blocks), kT); });
+  EXPECT_EQ(msg.rfind("disturbance blocks 2 and 4 have the same frequency 1 rad/s and decay", 0),
+            0u)
+      << msg;
+  EXPECT_NE(msg.find("the observer cannot separate them"), std::string::npos) << msg;
+  // Same frequency but a different decay is a different mode: separable.
+  blocks[3] = harmonicFromFrequency(1.0, 0.5, kT, {1.0, 0.0}, {1.0, 0.0});
+  EXPECT_NO_THROW(checkObservable(Exosystem(blocks), kT));
+}
+
+TEST(CheckObservable, RealEigenvalueBlockNeedsOutputAlongBothEigenvectors) {
+  HarmonicBlock b;
+  b.Z << 0.9, 0.0, 0.0, 0.5;  // two pure decays
+  b.M << 1.0, 1.0;
+  EXPECT_NO_THROW(checkObservable(Exosystem({b})));
+  b.M << 1.0, 0.0;  // the 0.5 mode never reaches d
+  const std::string msg = invalidArgumentMessage([&] { checkObservable(Exosystem({b})); });
+  EXPECT_EQ(msg.rfind("disturbance.block 1: the mode with angle 0 rad/step and modulus 0.5", 0), 0u)
+      << msg;
+  b.Z = 0.9 * Eigen::Matrix2d::Identity();  // a repeated eigenvalue is never observable from d
+  b.M << 1.0, 1.0;
+  EXPECT_THROW(checkObservable(Exosystem({b})), std::invalid_argument);
+}
+
+// Relative per-step gain change over the last `window` of `steps` updates with H(k) from `H_of`.
+template <typename HFun>
+double meanRelativeGainChange(const Exosystem& model, int m, HFun H_of, int steps, int window) {
+  Exosystem exo = model;
+  HarmonicObserver obs(exo, m);
+  Eigen::MatrixXd previous;
+  double sum = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const Eigen::VectorXd H = H_of(k);
+    obs.update(H * exo.output(), H);
+    exo.step();
+    if (k >= steps - window) sum += (obs.gain() - previous).norm() / obs.gainNorm();
+    previous = obs.gain();
+  }
+  return sum / window;
+}
+
+TEST(HarmonicObserver, KalmanEstimateOfEachHarmonicConvergesWithExactModel) {
+  Exosystem exo = threeHarmonics();
+  HarmonicObserver obs(exo, 2);
+  const Eigen::Vector2d H(kT, 0.5 * kT);
+  for (int k = 0; k < 500; ++k) {
+    obs.update(H * exo.output(), H);  // y = H M zeta, no noise
+    exo.step();
+  }
+  // After the update the observer predicts step k + 1, where exo now is.
+  for (int i = 0; i < exo.numBlocks(); ++i) {
+    const HarmonicBlock& b = exo.blocks()[i];
+    const double zeta_error = (exo.state() - obs.stateEstimate()).segment<2>(2 * i).norm();
+    EXPECT_LT(zeta_error, 1e-3 * b.zeta0.norm()) << "harmonic " << i;
+    EXPECT_LT(std::abs(exo.harmonicOutput(i) - obs.harmonicEstimate(i)),
+              1e-3 * b.M.norm() * b.zeta0.norm())
+        << "harmonic " << i;
+  }
+  EXPECT_NEAR(obs.estimate(), exo.output(), 1e-3 * std::abs(exo.output()) + 1e-9);
+}
+
+TEST(HarmonicObserver, KalmanGainConvergesForConstantH) {
+  const Exosystem exo = threeHarmonics();
+  const Eigen::Vector3d H(kT, -0.3 * kT, kT);
+  EXPECT_LT(meanRelativeGainChange(
+                exo, 3, [&](int) { return H; }, 3000, 100),
+            1e-9);
+  // The converged gain makes the error dynamics (eq. 19) strictly stable.
+  Exosystem plant = exo;
+  HarmonicObserver obs(plant, 3);
+  for (int k = 0; k < 3000; ++k) obs.update(H * plant.output(), H);
+  const Eigen::MatrixXd closed = exo.Z() - obs.gain() * H * exo.M();
+  EXPECT_LT(spectralRadiusOf(closed), 1.0 - 1e-3);
+}
+
+TEST(HarmonicObserver, KalmanGainKeepsVaryingWhenHRotates) {
+  const Exosystem exo = threeHarmonics();
+  auto unicycle_H = [](int k) {  // velocity channel, heading turning at 0.5 rad/s
+    const double th = 0.5 * k * kT;
+    return Eigen::Vector3d(kT * std::cos(th), kT * std::sin(th), kT);
+  };
+  auto polar_H = [](int k) {  // polar model, alpha swinging
+    const double alpha = 0.8 * std::sin(0.3 * k * kT);
+    return Eigen::Vector2d(-kT * std::cos(alpha), kT);
+  };
+  const double unicycle_change = meanRelativeGainChange(exo, 3, unicycle_H, 3000, 500);
+  const double polar_change = meanRelativeGainChange(exo, 2, polar_H, 3000, 500);
+  EXPECT_GT(unicycle_change, 1e-3);
+  EXPECT_GT(polar_change, 1e-5);
+  std::cout << "relative gain change per step: unicycle " << unicycle_change << ", polar "
+            << polar_change << "\n";
+}
+
+}  // namespace
+}  // namespace agtrack
