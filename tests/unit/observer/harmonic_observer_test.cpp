@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -172,9 +173,131 @@ TEST(HarmonicObserver, KalmanGainKeepsVaryingWhenHRotates) {
   const double unicycle_change = meanRelativeGainChange(exo, 3, unicycle_H, 3000, 500);
   const double polar_change = meanRelativeGainChange(exo, 2, polar_H, 3000, 500);
   EXPECT_GT(unicycle_change, 1e-3);
-  EXPECT_GT(polar_change, 1e-5);
+  EXPECT_GT(polar_change, 1e-4);
   std::cout << "relative gain change per step: unicycle " << unicycle_change << ", polar "
             << polar_change << "\n";
+}
+
+// eig(Z - L H M) must sit at radius r with the angles of eig(Z) (the poles move radially).
+void expectPolesAtRadius(const Exosystem& exo, double r, double tolerance) {
+  ObserverOptions o;
+  o.gain = ObserverOptions::Gain::kFixed;
+  o.pole_radius = r;
+  HarmonicObserver obs(exo, 3, o);
+  const Eigen::Vector3d H(kT * std::cos(0.3), kT * std::sin(0.3), kT);
+  obs.update(Eigen::Vector3d::Zero(), H);  // the first update designs the gain for this H
+  const Eigen::VectorXcd poles = (exo.Z() - obs.gain() * H * exo.M()).eigenvalues();
+  std::vector<double> got, want;
+  for (int i = 0; i < poles.size(); ++i) {
+    EXPECT_NEAR(std::abs(poles(i)), r, tolerance) << "pole " << poles(i);
+    got.push_back(std::arg(poles(i)));
+  }
+  for (const HarmonicBlock& b : exo.blocks()) {
+    for (const auto lambda : blockEigenvalues(b.Z)) want.push_back(std::arg(lambda));
+  }
+  std::sort(got.begin(), got.end());
+  std::sort(want.begin(), want.end());
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], tolerance);
+}
+
+TEST(HarmonicObserver, FixedGainPlacesPolesAtRequestedRadius) {
+  expectPolesAtRadius(threeHarmonics(), 0.8, 1e-6);
+  expectPolesAtRadius(threeHarmonics(), 0.95, 1e-6);
+  // The paper's six blocks crowd near 1 (Z_1, Z_2 only 0.02 rad apart): r = 0.9 is accurate;
+  // much faster poles need gains of 1e5..1e9 (see the report) and lose the placement.
+  expectPolesAtRadius(Exosystem(paperDisturbanceBlocks({0.1, 0.0})), 0.9, 1e-6);
+}
+
+TEST(HarmonicObserver, FixedGainErrorDecaysAndGainIsHeld) {
+  Exosystem exo = threeHarmonics();
+  ObserverOptions o;
+  o.gain = ObserverOptions::Gain::kFixed;
+  o.pole_radius = 0.8;
+  HarmonicObserver obs(exo, 2, o);
+  const Eigen::Vector2d H(-kT * std::cos(0.4), kT);
+  obs.update(H * exo.output(), H);
+  exo.step();
+  const Eigen::MatrixXd first_gain = obs.gain();
+  const double initial_error = exo.state().norm();
+  for (int k = 1; k < 400; ++k) {
+    obs.update(H * exo.output(), H);
+    exo.step();
+  }
+  EXPECT_TRUE((obs.gain() == first_gain));
+  // 0.8^400 ~ 1e-39: whatever the transient growth, the error must be at rounding level.
+  EXPECT_LT((exo.state() - obs.stateEstimate()).norm(), 1e-9 * initial_error);
+  obs.reset();
+  EXPECT_EQ(obs.stateEstimate().norm(), 0.0);
+  EXPECT_TRUE((obs.gain() == first_gain));
+}
+
+TEST(HarmonicObserver, FixedGainRefusesZeroH) {
+  ObserverOptions o;
+  o.gain = ObserverOptions::Gain::kFixed;
+  HarmonicObserver obs(threeHarmonics(), 2, o);
+  EXPECT_NE(invalidArgumentMessage([&] {
+              obs.designFixedGain(Eigen::Vector2d::Zero());
+            }).find("H is zero"),
+            std::string::npos);
+}
+
+TEST(HarmonicObserver, UpdateRefusesWrongDimensions) {
+  HarmonicObserver obs(threeHarmonics(), 3);
+  EXPECT_EQ(
+      invalidArgumentMessage([&] { obs.update(Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones()); }),
+      "HarmonicObserver: H must be 3 x 1 (output_dim x 1), got 2 x 1");
+  EXPECT_EQ(
+      invalidArgumentMessage([&] { obs.update(Eigen::Vector2d::Zero(), Eigen::Vector3d::Ones()); }),
+      "HarmonicObserver::update: y must have 3 entries (output_dim), got 2");
+  EXPECT_THROW(obs.harmonicEstimate(3), std::out_of_range);
+}
+
+TEST(HarmonicObserver, HarmonicEstimatesSumToEstimate) {
+  Exosystem exo = threeHarmonics();
+  HarmonicObserver obs(exo, 2);
+  const Eigen::Vector2d H(kT, kT);
+  for (int k = 0; k < 20; ++k) {
+    obs.update(H * exo.output(), H);
+    exo.step();
+  }
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i) sum += obs.harmonicEstimate(i);
+  EXPECT_NE(obs.estimate(), 0.0);
+  EXPECT_NEAR(sum, obs.estimate(), 1e-14);
+}
+
+TEST(HarmonicObserver, TracksPaperDisturbanceInVelocityChannelWithNoise) {
+  // The paper's six blocks (sec. 4.1) at T = 0.02 s acting on the applied velocities,
+  // u_applied = u + B_u d (DESIGN-NOTES sec. 3), robot driving a 0.6 m circle.
+  Exosystem exo(paperDisturbanceBlocks({0.1, 0.0}));
+  ObserverOptions o;
+  o.measurement_std = 1e-5;  // 1e-5 m / rad per step, about 1 % of T d
+  o.process_std = 1e-4;
+  HarmonicObserver obs(exo, 3, o);
+  const Twist2 u(0.3, 0.5);
+  const Eigen::Vector2d B_u(1.0, 1.0);
+  std::mt19937 rng(2022);
+  std::normal_distribution<double> noise(0.0, 1e-5);
+  Pose2 x = Pose2::Zero();
+  double sq_error = 0.0, sq_d = 0.0;
+  const int steps = 1500, transient = 250;  // 30 s, first 5 s discarded
+  for (int k = 0; k < steps; ++k) {
+    Eigen::Matrix<double, 3, 2> B;
+    const Pose2 nominal = unicycleStep(x, u, kT, Integration::kEuler, nullptr, &B);
+    const Pose2 next = unicycleStep(x, u + B_u * exo.output(), kT, Integration::kEuler);
+    const Eigen::Vector3d y = next - nominal + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    obs.update(y, B * B_u);
+    exo.step();
+    x = next;
+    if (k >= transient) {
+      sq_error += std::pow(exo.output() - obs.estimate(), 2);
+      sq_d += std::pow(exo.output(), 2);
+    }
+  }
+  const double ratio = std::sqrt(sq_error / sq_d);
+  std::cout << "RMS(d - d_hat) / RMS(d) = " << ratio
+            << ", RMS(d) = " << std::sqrt(sq_d / (steps - transient)) << "\n";
+  EXPECT_LT(ratio, 0.1);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // The multiple-harmonics disturbance observer (paper eqs. 15-19) in its filter form
-// (doc/design.md, DESIGN-NOTES sec. 3 "Observer"): with the innovation y(k) (measured minus
+// (design notes sec. 3 "Observer"): with the innovation y(k) (measured minus
 // nominal one-step prediction, m outputs) and the disturbance input matrix H(k) (m x 1),
 //   zeta_hat(k+1) = Z zeta_hat(k) + L(k) (y(k) - H(k) M zeta_hat(k)),   d_hat = M zeta_hat,
 // so that e_zeta(k+1) = (Z - L(k) H(k) M) e_zeta(k) (eq. 19 with its sign). The paper says L(k)
