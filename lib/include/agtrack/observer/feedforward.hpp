@@ -1,6 +1,7 @@
 #pragma once
 // Feed-forward of the disturbance estimate (DESIGN-NOTES sec. 3 "Feed-forward"): u_d with
-// G u_d = H d_hat, applied as u = u_m - u_d (the sign of design notes sec. 1; Remark 4 prints u_m + u_d).
+// G u_d = H d_hat, applied as u = u_m - u_d (the sign of design notes sec. 1; Remark 4 prints u_m +
+// u_d).
 
 #include <Eigen/Core>
 
