@@ -1,9 +1,11 @@
 #include "observer/pole_placement.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,6 +61,25 @@ Complex targetPole(Complex lambda, double radius) {
   return mod > 0.0 ? radius * lambda / mod : Complex(radius, 0.0);
 }
 
+// Many harmonics close together on the unit circle need huge gains to move all poles inward
+// (paper blocks: |l| ~ 1e5 at r = 0.8, ~ 1e8 at r = 0.5); Z - l M is then so non-normal that the
+// poles are not where they were asked to be, and the observer would be hypersensitive to any
+// model error. Refuse instead of delivering a gain that does not do what the options say.
+void verifyPlacement(const Exosystem& model, const Eigen::VectorXd& l, double radius) {
+  if (model.size() == 0) return;
+  const Eigen::MatrixXd closed = model.Z() - l * model.M();
+  const Eigen::VectorXcd poles = closed.eigenvalues();
+  const double miss = (poles.cwiseAbs().array() - radius).abs().maxCoeff();
+  if (!(miss <= kPolePlacementTolerance)) {
+    std::ostringstream msg;
+    msg << "observer.pole_radius = " << radius << ": placing the " << model.size()
+        << " poles needs a gain of norm " << l.norm() << " and misses the radius by " << miss
+        << " (> " << kPolePlacementTolerance
+        << "): numerically unreliable; use a pole_radius closer to 1 or observer.gain = kalman";
+    throw std::invalid_argument(msg.str());
+  }
+}
+
 }  // namespace
 
 Eigen::VectorXd placeObserverPoles(const Exosystem& model, double radius) {
@@ -83,6 +104,7 @@ Eigen::VectorXd placeObserverPoles(const Exosystem& model, double radius) {
         "disturbance model (imaginary residue " +
         std::to_string(l.imag().norm()) + "); use observer.gain = kalman");
   }
+  verifyPlacement(model, l.real(), radius);
   return l.real();
 }
 

@@ -231,6 +231,22 @@ TEST(HarmonicObserver, FixedGainErrorDecaysAndGainIsHeld) {
   EXPECT_TRUE((obs.gain() == first_gain));
 }
 
+TEST(HarmonicObserver, FixedGainRefusesPlacementThatRoundingDefeats) {
+  // Six harmonics crowded near 1 moved to r = 0.5 need |l| ~ 1e8: the poles do not land.
+  ObserverOptions o;
+  o.gain = ObserverOptions::Gain::kFixed;
+  o.pole_radius = 0.5;
+  const std::string msg = invalidArgumentMessage([&] {
+    HarmonicObserver(Exosystem(paperDisturbanceBlocks({0.1, 0.0})), 2, o);
+  });
+  EXPECT_EQ(msg.rfind("observer.pole_radius = 0.5: placing the 12 poles needs a gain of norm", 0),
+            0u)
+      << msg;
+  // A radius that is reachable for the same blocks is accepted.
+  o.pole_radius = 0.9;
+  EXPECT_NO_THROW(HarmonicObserver(Exosystem(paperDisturbanceBlocks({0.1, 0.0})), 2, o));
+}
+
 TEST(HarmonicObserver, FixedGainRefusesZeroH) {
   ObserverOptions o;
   o.gain = ObserverOptions::Gain::kFixed;

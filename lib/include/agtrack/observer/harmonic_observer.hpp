@@ -26,7 +26,9 @@ struct ObserverOptions {
   double measurement_std = 1e-3;
   /// Prior standard deviation of every zeta entry (P(0) = s^2 I); zeta_hat(0) = 0.
   double initial_std = 1.0;
-  /// kFixed: every eigenvalue lambda of Z is moved to pole_radius * lambda / |lambda|.
+  /// kFixed: every eigenvalue lambda of Z is moved to pole_radius * lambda / |lambda| (also the
+  /// faster-decaying ones: all error modes then decay like pole_radius^k). Gains grow steeply as
+  /// the radius shrinks; a placement that rounding defeats is refused at construction.
   double pole_radius = 0.9;
 
   /// Throws std::invalid_argument naming the option ("observer.<key>"), its value and the rule.
@@ -43,18 +45,22 @@ void checkObservable(const Exosystem& model, double T = 0.0, double tolerance = 
 
 class HarmonicObserver {
  public:
-  /// Copies Z and M from `model` (its state is not used: zeta_hat(0) = 0), validates `options` and
-  /// runs checkObservable. `output_dim` is m (2 for the polar model, 3 for the unicycle pose).
+  /// Copies Z and M from `model` (its state is not used: zeta_hat(0) = 0), validates `options`,
+  /// runs checkObservable and, for kFixed, places the poles of Z - l M (the H-independent part).
+  /// `output_dim` is m (2 for the polar model, 3 for the unicycle pose).
   HarmonicObserver(const Exosystem& model, int output_dim, ObserverOptions options = {});
 
   /// One observer step with innovation y(k) (m) and disturbance input matrix H(k) (m x 1). After
   /// the call, stateEstimate() is zeta_hat(k+1 | k) and estimate() predicts d(k+1): what the
-  /// feed-forward needs at the next control period. Does not allocate (kFixed: except on the
-  /// first call, which designs the gain).
+  /// feed-forward needs at the next control period. Does not allocate, provided y and H are
+  /// evaluated vectors (e.g. Eigen::Vector3d): an expression such as B * B_u passed to the Ref
+  /// is evaluated into a heap temporary by Eigen.
   void update(const Eigen::Ref<const Eigen::VectorXd>& y,
               const Eigen::Ref<const Eigen::MatrixXd>& H);
 
-  /// kFixed: designs the constant gain for this H now (otherwise done at the first update).
+  /// kFixed: designs the constant gain L = l (H'H)^-1 H' for this H now (otherwise done at the
+  /// first update) and holds it. The design assumes H constant: for a later H2 the error
+  /// dynamics are Z - s l M with s = (H'H)^-1 H' H2, i.e. the placed poles only while s = 1.
   /// Throws std::invalid_argument if H is zero or the poles cannot be placed.
   void designFixedGain(const Eigen::Ref<const Eigen::MatrixXd>& H);
 
