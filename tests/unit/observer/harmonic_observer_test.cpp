@@ -59,6 +59,10 @@ TEST(ObserverOptions, ValidateNamesTheOptionValueAndRule) {
             "pole_radius^k");
   o.pole_radius = 0.0;
   EXPECT_THROW(o.validate(), std::invalid_argument);
+  ObserverOptions bad_gain;
+  bad_gain.gain = static_cast<ObserverOptions::Gain>(7);
+  EXPECT_EQ(invalidArgumentMessage([&] { bad_gain.validate(); }),
+            "observer.gain = 7: must be kalman or fixed");
   // The constructor validates too.
   EXPECT_THROW(HarmonicObserver(threeHarmonics(), 2, o), std::invalid_argument);
   EXPECT_NE(

@@ -61,7 +61,7 @@ class HarmonicObserver {
   /// kFixed: designs the constant gain L = l (H'H)^-1 H' for this H now (otherwise done at the
   /// first update) and holds it. The design assumes H constant: for a later H2 the error
   /// dynamics are Z - s l M with s = (H'H)^-1 H' H2, i.e. the placed poles only while s = 1.
-  /// Throws std::invalid_argument if H is zero or the poles cannot be placed.
+  /// Throws std::invalid_argument if H is zero or not finite.
   void designFixedGain(const Eigen::Ref<const Eigen::MatrixXd>& H);
 
   /// d_hat = M zeta_hat.
