@@ -62,7 +62,7 @@ Complex targetPole(Complex lambda, double radius) {
 }
 
 // Many harmonics close together on the unit circle need huge gains to move all poles inward
-// (paper blocks: |l| ~ 1e5 at r = 0.8, ~ 1e8 at r = 0.5); Z - l M is then so non-normal that the
+// (paper blocks: |l| ~ 9e3 at r = 0.8, ~ 1e8 at r = 0.5); Z - l M is then so non-normal that the
 // poles are not where they were asked to be, and the observer would be hypersensitive to any
 // model error. Refuse instead of delivering a gain that does not do what the options say.
 void verifyPlacement(const Exosystem& model, const Eigen::VectorXd& l, double radius) {
