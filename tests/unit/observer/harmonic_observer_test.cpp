@@ -286,9 +286,12 @@ TEST(HarmonicObserver, HarmonicEstimatesSumToEstimate) {
   EXPECT_NEAR(sum, obs.estimate(), 1e-14);
 }
 
-TEST(HarmonicObserver, TracksPaperDisturbanceInVelocityChannelWithNoise) {
+class VelocityChannel : public ::testing::TestWithParam<Integration> {};
+
+TEST_P(VelocityChannel, TracksPaperDisturbanceWithSmallNoise) {
   // The paper's six blocks (sec. 4.1) at T = 0.02 s acting on the applied velocities,
-  // u_applied = u + B_u d (DESIGN-NOTES sec. 3), robot driving a 0.6 m circle.
+  // u_applied = u + B_u d (DESIGN-NOTES sec. 3), robot driving a 0.6 m circle. With the exact arc
+  // the innovation is only approximately B B_u d (the arc is nonlinear in w).
   Exosystem exo(paperDisturbanceBlocks({0.1, 0.0}));
   ObserverOptions o;
   o.measurement_std = 1e-5;  // 1e-5 m / rad per step, about 1 % of T d
@@ -303,8 +306,8 @@ TEST(HarmonicObserver, TracksPaperDisturbanceInVelocityChannelWithNoise) {
   const int steps = 1500, transient = 250;  // 30 s, first 5 s discarded
   for (int k = 0; k < steps; ++k) {
     Eigen::Matrix<double, 3, 2> B;
-    const Pose2 nominal = unicycleStep(x, u, kT, Integration::kEuler, nullptr, &B);
-    const Pose2 next = unicycleStep(x, u + B_u * exo.output(), kT, Integration::kEuler);
+    const Pose2 nominal = unicycleStep(x, u, kT, GetParam(), nullptr, &B);
+    const Pose2 next = unicycleStep(x, u + B_u * exo.output(), kT, GetParam());
     const Eigen::Vector3d y = next - nominal + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
     obs.update(y, B * B_u);
     exo.step();
@@ -319,6 +322,9 @@ TEST(HarmonicObserver, TracksPaperDisturbanceInVelocityChannelWithNoise) {
             << ", RMS(d) = " << std::sqrt(sq_d / (steps - transient)) << "\n";
   EXPECT_LT(ratio, 0.1);
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrations, VelocityChannel,
+                         ::testing::Values(Integration::kEuler, Integration::kExactArc));
 
 }  // namespace
 }  // namespace agtrack
