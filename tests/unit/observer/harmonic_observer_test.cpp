@@ -286,6 +286,14 @@ TEST(HarmonicObserver, HarmonicEstimatesSumToEstimate) {
   EXPECT_NEAR(sum, obs.estimate(), 1e-14);
 }
 
+TEST(HarmonicObserver, EmptyExosystemEstimatesZero) {
+  HarmonicObserver obs(Exosystem({}), 3);
+  obs.update(Eigen::Vector3d(0.1, 0.2, 0.3), Eigen::Vector3d(kT, 0.0, kT));
+  EXPECT_EQ(obs.size(), 0);
+  EXPECT_EQ(obs.estimate(), 0.0);
+  EXPECT_EQ(obs.gain().rows(), 0);
+}
+
 class VelocityChannel : public ::testing::TestWithParam<Integration> {};
 
 TEST_P(VelocityChannel, TracksPaperDisturbanceWithSmallNoise) {
