@@ -1,5 +1,8 @@
 #include "options_table.hpp"
 
+#include <cctype>
+#include <string>
+
 namespace agtrack {
 
 namespace {
@@ -130,6 +133,85 @@ void addReference(std::vector<OptionDef>& t) {
   addBroadcast(t);
 }
 
+OptionDef vec(const char* s, const char* k, const char* def, const char* help, int n,
+              bool optional = false) {
+  OptionDef d = base(s, k, OptionKind::kVector, def, help);
+  d.rows = n;
+  d.optional = optional;
+  return d;
+}
+
+OptionDef mat(const char* s, const char* k, const char* def, const char* help, int r, int c,
+              bool optional = false) {
+  OptionDef d = base(s, k, OptionKind::kMatrix, def, help);
+  d.rows = r;
+  d.cols = c;
+  d.optional = optional;
+  return d;
+}
+
+void addDisturbanceBlocks(std::vector<OptionDef>& t) {
+  for (int i = 1; i <= kMaxHarmonicBlocks; ++i) {
+    const std::string n = std::to_string(i);
+    auto key = [&](const char* stem) { return std::string(stem) + n; };
+    OptionDef z = mat("disturbance", "", "", "", 2, 2, true);
+    z.key = key("Z");
+    z.help = "block " + n + ": 2x2 transition Z_i (eq. 14); or give freq/decay instead";
+    OptionDef f = number("disturbance", "", "", "", 0);
+    f.key = key("freq_radps_");
+    f.optional = true;
+    f.help = "block " + n + ": frequency [rad/s] (instead of Z_i)";
+    OptionDef dec = number("disturbance", "", "", "", 0);
+    dec.key = key("decay_per_s_");
+    dec.optional = true;
+    dec.help = "block " + n + ": envelope decay rate [1/s] (with freq_radps_" + n + "; default 0)";
+    OptionDef m = vec("disturbance", "", "", "", 2, true);
+    m.key = key("M");
+    m.help = "block " + n + ": 1x2 output row M_i (eq. 14)";
+    OptionDef z0 = vec("disturbance", "", "", "", 2, true);
+    z0.key = key("zeta0_");
+    z0.help = "block " + n + ": initial state zeta_i(0) (default [0.05 0])";
+    for (OptionDef* d : {&z, &f, &dec, &m, &z0}) {
+      for (auto& ch : d->key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      t.push_back(*d);
+    }
+  }
+}
+
+void addDisturbance(std::vector<OptionDef>& t) {
+  t.push_back(boolean("disturbance", "enabled", "false", "apply the multi-harmonic disturbance"));
+  t.push_back(choice("disturbance", "channel", "velocity",
+                     "where d enters: velocity (applied (v, w) = u + B_u d) or error_state "
+                     "(paper eq. 7: e and theta_e change by d; polar model)",
+                     {"velocity", "error_state"}));
+  t.push_back(vec("disturbance", "b_u", "[1 1]", "velocity channel input vector B_u", 2));
+  t.push_back(boolean("disturbance", "allow_unstable", "false",
+                      "accept blocks with spectral radius > 1 (they grow without bound)"));
+  t.push_back(number("disturbance", "pose_noise_xy_m", "0",
+                     "std. deviation of white noise on the measured x and y [m]", 0, 1));
+  t.push_back(number("disturbance", "pose_noise_theta_rad", "0",
+                     "std. deviation of white noise on the measured heading [rad]", 0, 1));
+  addDisturbanceBlocks(t);
+}
+
+void addObserver(std::vector<OptionDef>& t) {
+  t.push_back(boolean("observer", "enabled", "false",
+                      "estimate the disturbance and feed it forward (u = u_m - u_d)"));
+  t.push_back(choice("observer", "gain", "kalman",
+                     "kalman: time-varying Riccati gain; fixed: pole placement (constant H)",
+                     {"kalman", "fixed"}));
+  t.push_back(number("observer", "process_std", "1e-3",
+                     "per-step std. deviation of the harmonic-state process noise", 0));
+  t.push_back(positive("observer", "measurement_std", "1e-3",
+                       "std. deviation of the one-step prediction error (innovation noise)"));
+  t.push_back(positive("observer", "initial_std", "1", "prior std. deviation of every zeta entry"));
+  t.push_back(number("observer", "pole_radius", "0.9", "fixed gain: radius of the placed poles",
+                     0, 1, true));
+  t.push_back(number("observer", "min_abs_cos", "0.2",
+                     "polar feed-forward: below this |cos(alpha)| the e-channel term is dropped",
+                     0, 1, true));
+}
+
 void addController(std::vector<OptionDef>& t) {
   t.push_back(choice("controller", "type", "kanayama", "tracking controller", {"kanayama"}));
   t.push_back(number("kanayama", "kx", "2", "longitudinal gain [1/s]", 0));
@@ -140,6 +222,8 @@ void addController(std::vector<OptionDef>& t) {
 void addOutputs(std::vector<OptionDef>& t) {
   t.push_back(number("metrics", "steady_state_start_s", "30",
                      "start of the steady-state window for the *_ss metrics [s]", 0));
+  t.push_back(boolean("metrics", "compare_without_compensation", "false",
+                      "also run without the observer (same disturbance) and report both"));
   t.push_back(boolean("output", "rawlog", "true", "write run.rawlog (MRPT observations-only)"));
 }
 
@@ -151,6 +235,8 @@ std::vector<OptionDef> buildOptionTable() {
   addRobot(t);
   addReference(t);
   addController(t);
+  addDisturbance(t);
+  addObserver(t);
   addOutputs(t);
   return t;
 }

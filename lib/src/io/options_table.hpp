@@ -7,6 +7,9 @@
 
 namespace agtrack {
 
+/// Harmonic blocks a config may define ([disturbance] Z1..Z12, ...).
+inline constexpr int kMaxHarmonicBlocks = 12;
+
 std::vector<OptionDef> buildOptionTable();
 
 }  // namespace agtrack

@@ -2,13 +2,49 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "agtrack/model/tracking_error.hpp"
 
 namespace agtrack {
 
+namespace {
+
+// Measurement noise on the pose the controller sees (seeded, independent of the plant's).
+class PoseSensor {
+ public:
+  explicit PoseSensor(const DisturbanceOptions& o)
+      : xy_(o.pose_noise_xy_m), th_(o.pose_noise_theta_rad), rng_(o.seed ^ 0x5eed5eedULL) {}
+  Pose2 measure(const Pose2& p) {
+    if (xy_ == 0.0 && th_ == 0.0) return p;
+    return {p(0) + xy_ * n_(rng_), p(1) + xy_ * n_(rng_), wrapAngle(p(2) + th_ * n_(rng_))};
+  }
+
+ private:
+  double xy_, th_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> n_{0.0, 1.0};
+};
+
+// Paper eq. 7 realised on the plant: move the robot radially away from the target by d (e grows
+// by d) and turn it by d (theta_e = theta - theta_r grows by d).
+void applyErrorStateDisturbance(DiffDrivePlant& plant, const ReferenceSample& target, double d) {
+  Pose2 p = plant.pose();
+  const double dx = p(0) - target.x, dy = p(1) - target.y, e = std::hypot(dx, dy);
+  const double ux = e > 0 ? dx / e : -std::cos(p(2)), uy = e > 0 ? dy / e : -std::sin(p(2));
+  p(0) += d * ux;
+  p(1) += d * uy;
+  p(2) += d;
+  plant.setPose(p);
+}
+
+}  // namespace
+
 std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Reference& reference,
                                       Controller& controller, DiffDrivePlant& plant) {
+  const DisturbanceOptions& dist = options.disturbance;
+  Exosystem exo(dist.enabled ? dist.blocks : std::vector<HarmonicBlock>{}, dist.allow_unstable);
+  PoseSensor sensor(dist);
   const int n = static_cast<int>(std::llround(options.duration_s / options.period_s));
   std::vector<StepRecord> records;
   records.reserve(static_cast<size_t>(n));
@@ -17,23 +53,33 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
   ctx.preview_source = &reference;
   const int progress_every = std::max(1, n / 100);
   const ReferenceLink link(reference, options.broadcast);
+  Pose2 measured = sensor.measure(plant.pose());
   for (int k = 0; k < n; ++k) {
     StepRecord rec;
     rec.t = k * options.period_s;
     rec.pose = plant.pose();
+    rec.measured = measured;
     rec.odometry = plant.odometry();
     rec.odometry_velocity = plant.odometryVelocity();
     rec.reference = reference.at(rec.t);
     ctx.k = k;
     ctx.t = rec.t;
-    ctx.pose = rec.pose;
+    ctx.pose = measured;
     ctx.reference = link.received(rec.t);
     rec.reference_age_s = rec.t - link.messageTime(rec.t);
     rec.command = controller.compute(ctx, rec.diagnostics);
     rec.applied = plant.saturate(rec.command);
     rec.saturated = rec.applied != rec.command;
-    plant.step(rec.applied);
-    controller.observe(ctx, rec.applied, plant.pose());
+    rec.disturbance = exo.output();
+    const bool velocity_channel = dist.channel == DisturbanceChannel::kVelocity;
+    plant.step(velocity_channel ? Twist2(rec.applied + dist.B_u * rec.disturbance) : rec.applied);
+    const double t_next = (k + 1) * options.period_s;
+    if (!velocity_channel && dist.enabled) {
+      applyErrorStateDisturbance(plant, reference.at(t_next), rec.disturbance);
+    }
+    exo.step();
+    measured = sensor.measure(plant.pose());
+    controller.observe(ctx, rec.applied, measured, link.received(t_next));
     ctx.last_command = rec.applied;
     rec.error = referenceFrameError(rec.pose, rec.reference.pose());
     rec.position_error = positionError(rec.pose, rec.reference.pose());

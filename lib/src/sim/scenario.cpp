@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "agtrack/control/hybrid.hpp"
 #include "agtrack/control/kanayama.hpp"
 
 namespace agtrack {
@@ -52,12 +53,26 @@ std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::stri
                                            c.getDouble("reference", "s_curve_wavelength_m"));
 }
 
-std::unique_ptr<Controller> buildController(const Config& c) {
+std::unique_ptr<Controller> buildController(const Config& c, const DisturbanceOptions& d) {
   KanayamaGains g;
   g.kx = c.getDouble("kanayama", "kx");
   g.ky = c.getDouble("kanayama", "ky");
   g.ktheta = c.getDouble("kanayama", "ktheta");
-  return std::make_unique<KanayamaController>(g);
+  std::unique_ptr<Controller> feedback = std::make_unique<KanayamaController>(g);
+  const ObserverModel model = ObserverModel::kUnicycle;
+  auto observer = observerFromConfig(c, d, model == ObserverModel::kPolar ? 2 : 3);
+  if (!observer) return feedback;
+  CompensationOptions co;
+  co.model = model;
+  co.channel = d.channel;
+  co.B_u = d.B_u;
+  co.min_abs_cos = c.getDouble("observer", "min_abs_cos");
+  try {
+    return std::make_unique<HybridController>(std::move(feedback), std::move(observer), co,
+                                              c.getDouble("simulation", "period_s"));
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(c.source() + ": " + e.what());
+  }
 }
 
 namespace {
@@ -103,6 +118,7 @@ Scenario buildScenario(const Config& c) {
   p.xy_bias_mps = c.getDouble("robot", "noise_xy_bias_mps");
   p.phi_bias_radps = c.getDouble("robot", "noise_phi_bias_radps");
   p.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
+  s.loop.disturbance = disturbanceFromConfig(c, s.loop.period_s);
   s.reference = buildReference(c, s.warnings);
   if (auto* rec = dynamic_cast<SampledReference*>(s.reference.get())) {
     checkRecordedFeasibility(c, *rec, s);
@@ -111,13 +127,38 @@ Scenario buildScenario(const Config& c) {
                            " s, before simulation.duration_s; the target then stands still");
     }
   }
-  s.controller = buildController(c);
+  s.controller = buildController(c, s.loop.disturbance);
   s.steady_state_start_s = c.getDouble("metrics", "steady_state_start_s");
   if (s.steady_state_start_s >= s.loop.duration_s) {
     throw ConfigError(c.source() + " [metrics] steady_state_start_s must be below duration_s");
   }
   return s;
 }
+
+namespace {
+
+// RMS of d - d_hat and of d, overall and over the steady-state window.
+void addDisturbanceMetrics(const std::vector<StepRecord>& records, double ss_start, Metrics& m) {
+  double e2 = 0, d2 = 0, e2_ss = 0, d2_ss = 0;
+  int n_ss = 0;
+  for (const auto& r : records) {
+    const double e = r.disturbance - r.diagnostics.d_hat;
+    e2 += e * e;
+    d2 += r.disturbance * r.disturbance;
+    if (r.t >= ss_start - 1e-9) {
+      e2_ss += e * e;
+      d2_ss += r.disturbance * r.disturbance;
+      ++n_ss;
+    }
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(records.size()));
+  m.add("rms_disturbance", std::sqrt(d2 / n));
+  m.add("rms_disturbance_estimation_error", std::sqrt(e2 / n));
+  m.add("rms_disturbance_ss", std::sqrt(d2_ss / std::max(1, n_ss)));
+  m.add("rms_disturbance_estimation_error_ss", std::sqrt(e2_ss / std::max(1, n_ss)));
+}
+
+}  // namespace
 
 RunOutcome runScenario(const Config& config, const std::function<void(double)>& progress) {
   Scenario s = buildScenario(config);
@@ -126,6 +167,23 @@ RunOutcome runScenario(const Config& config, const std::function<void(double)>& 
   RunOutcome out;
   out.records = runClosedLoop(s.loop, *s.reference, *s.controller, plant);
   out.metrics = trackingMetrics(out.records, s.loop.period_s, s.steady_state_start_s);
+  addDisturbanceMetrics(out.records, s.steady_state_start_s, out.metrics);
+  if (config.getBool("metrics", "compare_without_compensation")) {
+    if (!config.getBool("observer", "enabled")) {
+      throw ConfigError(config.source() + " [metrics] compare_without_compensation needs "
+                        "[observer] enabled = true");
+    }
+    Config off = config;
+    off.set("observer.enabled=false");
+    off.set("metrics.compare_without_compensation=false");
+    const RunOutcome without = runScenario(off);
+    const double with_ss = out.metrics.get("rms_position_error_m_ss");
+    const double without_ss = without.metrics.get("rms_position_error_m_ss");
+    out.metrics.add("rms_position_error_m_ss_without_compensation", without_ss);
+    out.metrics.add("max_position_error_m_ss_without_compensation",
+                    without.metrics.get("max_position_error_m_ss"));
+    out.metrics.add("compensation_improvement_ratio_ss", without_ss / with_ss);
+  }
   if (s.feasibility.samples > 0) {
     out.metrics.add("reference_feasible", s.feasibility.feasible());
     out.metrics.add("reference_speed_violations", s.feasibility.speed_violations);

@@ -22,11 +22,9 @@ TEST(Docs, OptionsReferenceMatchesTheRegistry) {
       << "doc/options.md is stale: regenerate it with `agtrack options > doc/options.md`";
 }
 
-TEST(Docs, OutputsListEveryCsvColumn) {
-  const std::string doc = readDoc("outputs.md");
-  const std::string block = "<!-- BEGIN columns -->\n" + csvColumnsMarkdown() + "<!-- END columns -->";
-  EXPECT_NE(doc.find(block), std::string::npos)
-      << "doc/outputs.md column table is stale: paste the output of `agtrack columns`";
+TEST(Docs, ColumnReferenceMatchesTheCsvWriter) {
+  EXPECT_EQ(readDoc("columns.md"), csvColumnsMarkdown())
+      << "doc/columns.md is stale: regenerate it with `agtrack columns > doc/columns.md`";
 }
 
 }  // namespace

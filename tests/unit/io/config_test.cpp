@@ -7,6 +7,9 @@
 #include <string>
 
 #include "agtrack/io/options.hpp"
+#include "agtrack/sim/scenario.hpp"
+
+#include <cmath>
 
 namespace agtrack {
 namespace {
@@ -148,6 +151,58 @@ TEST(OptionsReference, ListsEveryOption) {
   for (const auto& d : optionDefinitions()) {
     EXPECT_NE(md.find("| `" + d.key + "` |"), std::string::npos) << d.key;
   }
+}
+
+}  // namespace
+}  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+Config withDisturbance(const std::string& extra) {
+  return Config::fromText("[disturbance]\nenabled = true\n" + extra, "d.ini");
+}
+
+TEST(DisturbanceConfig, PaperBlocksLoadFromTheDefault) {
+  const Config c = Config::embeddedDefault();
+  const DisturbanceOptions d = disturbanceFromConfig(c, 0.02);
+  ASSERT_EQ(d.blocks.size(), 6u);
+  EXPECT_DOUBLE_EQ(d.blocks[4].M(0), 1.6);
+  EXPECT_DOUBLE_EQ(d.blocks[5].Z(0, 1), -0.24);
+  EXPECT_DOUBLE_EQ(d.blocks[0].zeta0(0), 0.05);
+}
+
+TEST(DisturbanceConfig, FrequencyBlocksConvertWithThePeriod) {
+  const Config c = withDisturbance("freq_radps_1 = 1.0\ndecay_per_s_1 = 0.5\nm1 = [1 0]\n");
+  const DisturbanceOptions d = disturbanceFromConfig(c, 0.02);
+  ASSERT_EQ(d.blocks.size(), 1u);
+  EXPECT_NEAR(d.blocks[0].Z(1, 0), std::exp(-0.01) * std::sin(0.02), 1e-15);
+}
+
+TEST(DisturbanceConfig, BadBlocksAreClearErrors) {
+  expectConfigError([] { disturbanceFromConfig(withDisturbance("z1 = [1.01 0; 0 1.01]\nm1 = [1 0]\n"), 0.02); },
+                    {"d.ini", "block 1", "spectral radius", "allow_unstable"});
+  expectConfigError([] { disturbanceFromConfig(withDisturbance("z1 = [1 0; 0 1]\n"), 0.02); },
+                    {"block 1", "m1 is missing"});
+  expectConfigError([] {
+    disturbanceFromConfig(withDisturbance("z1 = [1 0; 0 1]\nfreq_radps_1 = 1\nm1 = [1 1]\n"), 0.02);
+  }, {"either z1 or freq_radps_1"});
+  expectConfigError([] { disturbanceFromConfig(withDisturbance(""), 0.02); }, {"no block is defined"});
+  expectConfigError([] { withDisturbance("z1 = [1 0 0; 0 1 0]\n"); }, {"z1", "is 2x3, expected a 2x2"});
+}
+
+TEST(DisturbanceConfig, UnobservableObserverModelIsRefused) {
+  Config c = withDisturbance(
+      "freq_radps_1 = 1.0\nm1 = [1 0]\nfreq_radps_2 = 1.0\nm2 = [0 1]\n[observer]\nenabled = true\n");
+  const DisturbanceOptions d = disturbanceFromConfig(c, 0.02);
+  expectConfigError([&] { observerFromConfig(c, d, 3); }, {"d.ini", "blocks 1 and 2", "same frequency"});
+}
+
+TEST(DisturbanceConfig, ErrorStateChannelWithTheUnicycleObserverIsRefused) {
+  Config c = Config::embeddedDefault();
+  c.set("controller.type=kanayama");
+  c.set("disturbance.channel=error_state");
+  expectConfigError([&] { buildScenario(c); }, {"error_state", "polar"});
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ struct ControlDiagnostics {
   double cost = 0.0;
   Twist2 slack = Twist2::Zero();  ///< relaxing factor gamma(k|k)
   int fallback_rung = 0;          ///< 0 = none
+  bool feedforward_guarded = false;  ///< polar feed-forward dropped its e term (|cos alpha| small)
 };
 
 class Controller {
@@ -38,10 +39,10 @@ class Controller {
   virtual ~Controller() = default;
   /// Computes the command u(k) (before plant saturation) and its diagnostics.
   virtual Twist2 compute(const ControlContext& context, ControlDiagnostics& diagnostics) = 0;
-  /// Called after the plant has moved: the measured pose at k+1 and the command actually applied
-  /// at k (after saturation). Observers use it; the default does nothing.
+  /// Called after the plant has moved: the command actually applied at k (after saturation), the
+  /// measured pose at k+1 and the reference (as received) at k+1. Observers use it.
   virtual void observe(const ControlContext& /*context*/, const Twist2& /*applied*/,
-                       const Pose2& /*next_pose*/) {}
+                       const Pose2& /*next_pose*/, const ReferenceSample& /*next_reference*/) {}
   virtual std::string name() const = 0;
 };
 

@@ -1,10 +1,12 @@
 #pragma once
 // The fixed-period closed loop: measure, control, saturate, disturb, step the plant, record.
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
 #include "agtrack/control/controller.hpp"
+#include "agtrack/disturbance/exosystem.hpp"
 #include "agtrack/reference/broadcast.hpp"
 #include "agtrack/reference/reference.hpp"
 #include "agtrack/sim/plant.hpp"
@@ -16,6 +18,7 @@ struct StepRecord {
   double t = 0.0;
   Pose2 pose = Pose2::Zero();      ///< AMR ground truth
   Pose2 odometry = Pose2::Zero();  ///< AMR dead reckoning
+  Pose2 measured = Pose2::Zero();  ///< the pose the controller saw (with measurement noise)
   Twist2 odometry_velocity = Twist2::Zero();
   ReferenceSample reference;  ///< the true reference at t (metrics use it)
   double reference_age_s = 0.0;  ///< t minus the time stamp of the message the AMR used
@@ -28,9 +31,27 @@ struct StepRecord {
   ControlDiagnostics diagnostics;
 };
 
+enum class DisturbanceChannel {
+  kVelocity,    ///< applied (v, w) = u + B_u d (wheel slip, terrain)
+  kErrorState,  ///< paper eq. 7: e and theta_e each change by d (the pose is moved)
+};
+
+/// The true disturbance acting on the plant, and the noise on the measured pose.
+struct DisturbanceOptions {
+  bool enabled = false;
+  DisturbanceChannel channel = DisturbanceChannel::kVelocity;
+  Eigen::Vector2d B_u{1.0, 1.0};
+  std::vector<HarmonicBlock> blocks;
+  bool allow_unstable = false;
+  double pose_noise_xy_m = 0.0;
+  double pose_noise_theta_rad = 0.0;
+  std::uint64_t seed = 1;  ///< of the measurement noise
+};
+
 struct LoopOptions {
   double period_s = 0.02;
   double duration_s = 60.0;
+  DisturbanceOptions disturbance;
   /// How the AMR receives the reference (rate, latency); ideal by default.
   BroadcastOptions broadcast;
   /// Called about every 1 % of the run with the fraction done; may be empty.

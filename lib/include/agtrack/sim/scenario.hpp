@@ -8,6 +8,8 @@
 #include "agtrack/control/controller.hpp"
 #include "agtrack/io/config.hpp"
 #include "agtrack/metrics/metrics.hpp"
+#include "agtrack/observer/harmonic_observer.hpp"
+#include <optional>
 #include "agtrack/reference/reference.hpp"
 #include "agtrack/reference/sampled_reference.hpp"
 #include "agtrack/sim/closed_loop.hpp"
@@ -25,6 +27,13 @@ struct Scenario {
   FeasibilityReport feasibility;      ///< of a recorded reference (samples = 0 otherwise)
 };
 
+/// [disturbance] as loop options (blocks validated; T converts frequency/decay blocks).
+DisturbanceOptions disturbanceFromConfig(const Config& config, double T);
+/// The observer of [observer], or none when disabled. Throws ConfigError (e.g. unobservable).
+std::optional<HarmonicObserver> observerFromConfig(const Config& config,
+                                                   const DisturbanceOptions& disturbance,
+                                                   int output_dim);
+
 /// Builds every component from `config`. Throws ConfigError for inconsistent settings.
 Scenario buildScenario(const Config& config);
 /// The configured reference; recorded paths (rawlog, text) append their repairs to `warnings`.
@@ -32,7 +41,10 @@ std::unique_ptr<Reference> buildReference(const Config& config, std::vector<std:
 /// A recorded path (reference.type = rawlog or text) as a reference.
 std::unique_ptr<SampledReference> buildRecordedReference(const Config& config,
                                                         std::vector<std::string>& warnings);
-std::unique_ptr<Controller> buildController(const Config& config);
+/// The configured controller: the feedback law, wrapped with the observer's feed-forward when
+/// [observer] enabled = true (u = u_m - u_d).
+std::unique_ptr<Controller> buildController(const Config& config,
+                                            const DisturbanceOptions& disturbance);
 
 struct RunOutcome {
   std::vector<StepRecord> records;
