@@ -1,0 +1,85 @@
+#pragma once
+// Options of the model predictive controller with relaxing factor (paper sec. 3.2, eqs. 22-31).
+
+#include <Eigen/Core>
+
+#include "agtrack/model/unicycle.hpp"
+
+namespace agtrack {
+
+/// Prediction model of the MPC (design notes sec. 3).
+enum class MpcModel {
+  kUnicycle,  ///< eq. 1 predicted from the measured pose, error in the reference frame (default)
+  kPolar,     ///< the paper's polar error model, eqs. 20-21, alpha frozen (reproduction only)
+};
+
+/// How the optimisation problem is parameterised (design notes sec. 5). Both have the same optimum.
+enum class MpcFormulation {
+  kReduced,  ///< unknowns u_m over the horizon (box bounds), gamma eliminated into the cost
+  kLiteral,  ///< unknowns du and gamma (eqs. 29-31), all bounds as inequality constraints
+};
+
+/// NLopt local algorithm (all gradient based).
+enum class MpcAlgorithm {
+  kSlsqp,   ///< LD_SLSQP (default)
+  kMma,     ///< LD_MMA
+  kCcsaq,   ///< LD_CCSAQ
+  kAuglag,  ///< AUGLAG with LD_SLSQP as the inner solver
+  kLbfgs,   ///< LD_LBFGS: box constraints only, so kReduced without state bounds
+};
+
+/// Source of the cost and constraint gradients handed to the solver.
+enum class MpcGradient {
+  kAnalytic,          ///< adjoint recursion (default)
+  kFiniteDifference,  ///< forward differences: the baseline the benchmark compares against
+};
+
+struct MpcOptions {
+  MpcModel model = MpcModel::kUnicycle;
+  int horizon = 20;      ///< n prediction steps
+  double dt_pred = 0.0;  ///< prediction period [s]; 0 = the control period T
+
+  /// V of eq. 22 on [e_long, e_lat, e_theta] (unicycle) or [e, theta_e, unused] (polar). The
+  /// paper's third entry (disturbance-estimate error) is predicted as 0 (design notes erratum 5).
+  Eigen::Matrix3d V = Eigen::Vector3d(10.0, 10.0, 1.0).asDiagonal();
+  double terminal_factor = 1.0;  ///< multiplies V at the last prediction step
+  Eigen::Matrix2d Y = Eigen::Vector2d(0.1, 0.1).asDiagonal();      ///< on du (eq. 22)
+  Eigen::Matrix2d W = Eigen::Vector2d(100.0, 100.0).asDiagonal();  ///< on gamma (eq. 22)
+
+  // eq. 23. Defaults: QBot 2 / Kobuki limits (design notes erratum 7); du per prediction step.
+  Eigen::Vector2d u_min{-0.7, -3.14159265358979323846};
+  Eigen::Vector2d u_max{0.7, 3.14159265358979323846};
+  Eigen::Vector2d du_min{-0.05, -0.2};
+  Eigen::Vector2d du_max{0.05, 0.2};
+  /// Relaxing factor gain coefficients: du_min + gamma c_min <= du <= du_max + gamma c_max.
+  /// Strictly c_min < 0 < c_max, so every increment is reachable at a price (soft constraint).
+  Eigen::Vector2d c_min{-0.05, -0.05};
+  Eigen::Vector2d c_max{0.05, 0.05};
+
+  /// Optional state bounds p_min <= p <= p_max on [e_long, e_lat, e_theta] (unicycle) or
+  /// [e, theta_e, unused] (polar) at every predicted step.
+  bool state_bounds = false;
+  Eigen::Vector3d p_min{-1.0, -1.0, -3.0};
+  Eigen::Vector3d p_max{1.0, 1.0, 3.0};
+
+  MpcFormulation formulation = MpcFormulation::kReduced;
+  MpcAlgorithm algorithm = MpcAlgorithm::kSlsqp;
+  MpcGradient gradient = MpcGradient::kAnalytic;
+  double xtol_rel = 1e-6;
+  double ftol_rel = 1e-10;
+  int max_evaluations = 200;
+  double max_solve_time_s = 0.0;                  ///< wall budget per solve; 0 = none
+  bool warm_start = true;                         ///< start from the shifted previous plan
+  Integration integration = Integration::kEuler;  ///< unicycle prediction (eq. 1 is Euler)
+
+  /// Throws std::invalid_argument "mpc.<key> = <value>: <rule>" for the first broken rule.
+  /// `control_period_s` is T: dt_pred must be 0 or a positive integer multiple of it.
+  void validate(double control_period_s) const;
+
+  /// dt_pred with 0 resolved to T.
+  double predictionPeriod(double control_period_s) const {
+    return dt_pred > 0.0 ? dt_pred : control_period_s;
+  }
+};
+
+}  // namespace agtrack

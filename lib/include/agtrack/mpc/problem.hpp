@@ -1,0 +1,87 @@
+#pragma once
+// The MPC optimisation problem (paper eqs. 22-28) for one control step: prediction, cost and
+// constraints with analytic gradients, in either formulation (design notes sec. 5). Eigen only.
+//
+// Variables x:
+//   kReduced: [u_m(k) .. u_m(k+n-1)] (2n), box bounds u_min/u_max; gamma eliminated (see cost()).
+//   kLiteral: [du(k) .. du(k+n-1), gamma(k) .. gamma(k+n-1)] (4n), eqs. 29-31.
+// Inequalities c(x) <= 0, in this row order:
+//   kLiteral only: U_j - u_max (2n), u_min - U_j (2n),
+//                  du_j - du_max - gamma_j c_max (2n), du_min + gamma_j c_min - du_j (2n)
+//   state bounds (when enabled): S_j - p_max (s n), p_min - S_j (s n),
+// where U_j = u_m(k+j), du_j = U_j - U_{j-1} (U_{-1} = u_m(k-1)), S_j the predicted bounded state
+// at step j+1 (s = 3: [e_long, e_lat, e_theta] for the unicycle; s = 2: [e, theta_e] for polar).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "agtrack/model/types.hpp"
+#include "agtrack/mpc/options.hpp"
+#include "agtrack/mpc/solver.hpp"
+#include "agtrack/reference/reference.hpp"
+
+namespace agtrack {
+
+class MpcProblem final : public NlpCallbacks {
+ public:
+  /// Validates `options` against the control period T and preallocates every workspace.
+  MpcProblem(const MpcOptions& options, double control_period_s);
+
+  /// Sets the data of step k: measured pose, reference at t, preview (n samples at
+  /// t + (j+1) dt_pred; may be null for kPolar, which then holds w_r constant) and u_m(k-1).
+  /// Throws std::invalid_argument if a needed preview is missing or has the wrong size.
+  void update(const Pose2& pose, const ReferenceSample& reference,
+              const std::vector<ReferenceSample>* preview, const Twist2& u_prev);
+
+  int horizon() const { return n_; }
+  int stateDimension() const { return s_; }
+  int dimension() const override { return literal_ ? 4 * n_ : 2 * n_; }
+  int numInequalities() const override;
+  /// eq. 22. In kReduced the relaxing factor is gamma_j = relaxingFactor(du_j), so the slack term
+  /// is gamma' W gamma = W max(0, ..)^2: C1 and with the same optimum as eqs. 29-31.
+  double cost(const double* x, double* grad) override;
+  void inequalities(const double* x, double* c, double* jac) override;
+
+  void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// The input plan U (2 x n) encoded by x.
+  void inputsFromVariables(const double* x, Eigen::Matrix2Xd& U) const;
+  /// x encoding plan U (kLiteral: with the smallest admissible gamma).
+  void variablesFromInputs(const Eigen::Matrix2Xd& U, double* x) const;
+  /// Smallest gamma >= 0 with du_min + gamma c_min <= du <= du_max + gamma c_max (eq. 23).
+  Twist2 relaxingFactor(const Twist2& du) const;
+  /// Reference input (v_r, w_r) over prediction step j: the feed-forward u_m converges to.
+  Twist2 feedForward(int j) const;
+  const Twist2& previousInput() const { return u_prev_; }
+  /// Predicted bounded states S (s x n) of the last cost() or inequalities() call.
+  const Eigen::MatrixXd& predictedStates() const { return states_; }
+
+ private:
+  void rollout(const Eigen::Matrix2Xd& U, bool jacobians);
+  double trackingCost(Eigen::Matrix2Xd* gU);
+  double incrementCost(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd* gU) const;
+  void stateJacobian();
+  void inputsToVariableGradient(const Eigen::Matrix2Xd& gU, double* grad) const;
+
+  MpcOptions options_;
+  int n_, s_;
+  bool literal_, unicycle_;
+  double dt_;
+  Eigen::MatrixXd Vs_;  // V restricted to the model's state (s x s)
+
+  // Step data
+  Pose2 pose_ = Pose2::Zero();
+  Twist2 u_prev_ = Twist2::Zero();
+  Eigen::Matrix2Xd feed_forward_;                 // (v_r, w_r) per prediction step
+  Eigen::Matrix3Xd ref_poses_;                    // preview poses (unicycle)
+  Eigen::Vector2d p0_ = Eigen::Vector2d::Zero();  // polar state at k
+  Eigen::Matrix2d G_ = Eigen::Matrix2d::Zero();   // polar input matrix, alpha frozen
+
+  // Workspace (preallocated; no allocation per call)
+  Eigen::Matrix2Xd U_, gU_;
+  Eigen::MatrixXd states_;  // S_j (s x n)
+  Eigen::MatrixXd dS_dU_;   // (s n) x (2n), block (j, i) = dS_j / dU_i
+  std::vector<Eigen::Matrix3d> A_, J_;
+  std::vector<Eigen::Matrix<double, 3, 2>> B_;
+};
+
+}  // namespace agtrack

@@ -1,0 +1,84 @@
+// Inequality constraints of MpcProblem (eq. 28 / 30): input bounds and relaxed increment bounds
+// in the literal formulation, optional state bounds in both. Row order: see problem.hpp.
+
+#include <algorithm>
+
+#include "agtrack/mpc/problem.hpp"
+
+namespace agtrack {
+
+// Block (j, i) = dS_j / dU_i for i <= j (zero above: S_j does not depend on later inputs).
+// Single shooting: d eta_{j+1} / dU_i = A_j ... A_{i+1} B_i. O(n^2), inherent in a dense
+// constraint Jacobian.
+void MpcProblem::stateJacobian() {
+  for (int i = 0; i < n_; ++i) {
+    if (!unicycle_) {
+      for (int j = i; j < n_; ++j) dS_dU_.block(s_ * j, 2 * i, 2, 2) = G_;
+      continue;
+    }
+    Eigen::Matrix<double, 3, 2> M = B_[static_cast<size_t>(i)];
+    for (int j = i; j < n_; ++j) {
+      dS_dU_.block<3, 2>(3 * j, 2 * i) = J_[static_cast<size_t>(j)] * M;
+      if (j + 1 < n_) M = A_[static_cast<size_t>(j + 1)] * M;
+    }
+  }
+}
+
+void MpcProblem::inequalities(const double* x, double* c, double* jac) {
+  const int D = dimension();
+  const int m = numInequalities();
+  if (jac) std::fill(jac, jac + static_cast<size_t>(m) * static_cast<size_t>(D), 0.0);
+  inputsFromVariables(x, U_);
+  int row = 0;
+  if (literal_) {
+    const int n2 = 2 * n_;
+    for (int j = 0; j < n_; ++j) {
+      for (int ch = 0; ch < 2; ++ch) {
+        const int r = 2 * j + ch;
+        const double du = x[r], gamma = x[n2 + r];
+        c[r] = U_(ch, j) - options_.u_max(ch);
+        c[n2 + r] = options_.u_min(ch) - U_(ch, j);
+        c[2 * n2 + r] = du - options_.du_max(ch) - gamma * options_.c_max(ch);
+        c[3 * n2 + r] = options_.du_min(ch) + gamma * options_.c_min(ch) - du;
+        if (!jac) continue;
+        for (int l = 0; l <= j; ++l) {  // U_j = u_prev + sum_{l<=j} du_l
+          jac[r * D + 2 * l + ch] = 1.0;
+          jac[(n2 + r) * D + 2 * l + ch] = -1.0;
+        }
+        jac[(2 * n2 + r) * D + r] = 1.0;
+        jac[(2 * n2 + r) * D + n2 + r] = -options_.c_max(ch);
+        jac[(3 * n2 + r) * D + r] = -1.0;
+        jac[(3 * n2 + r) * D + n2 + r] = options_.c_min(ch);
+      }
+    }
+    row = 4 * n2;
+  }
+  if (!options_.state_bounds) return;
+  rollout(U_, jac != nullptr);
+  const int sn = s_ * n_;
+  for (int j = 0; j < n_; ++j) {
+    for (int r = 0; r < s_; ++r) {
+      c[row + s_ * j + r] = states_(r, j) - options_.p_max(r);
+      c[row + sn + s_ * j + r] = options_.p_min(r) - states_(r, j);
+    }
+  }
+  if (!jac) return;
+  stateJacobian();
+  for (int R = 0; R < sn; ++R) {
+    const int j = R / s_;
+    double* upper = jac + (row + R) * D;
+    double* lower = jac + (row + sn + R) * D;
+    for (int ch = 0; ch < 2; ++ch) {
+      double sum = 0.0;  // kLiteral: dS_j / d du_l = sum_{i=l}^{j} dS_j / dU_i
+      for (int i = j; i >= 0; --i) {
+        const double d = dS_dU_(R, 2 * i + ch);
+        sum += d;
+        const double value = literal_ ? sum : d;
+        upper[2 * i + ch] = value;
+        lower[2 * i + ch] = -value;
+      }
+    }
+  }
+}
+
+}  // namespace agtrack
