@@ -1,0 +1,176 @@
+#include "agtrack/mpc/mpc.hpp"
+
+#include <cmath>
+#include <exception>
+#include <string>
+
+#include "agtrack/mpc/problem.hpp"
+#include "finite_difference.hpp"
+
+namespace agtrack {
+namespace {
+
+// Tolerance for accepting a returned iterate as inside its bounds and constraints (rungs 0-2).
+constexpr double kAcceptTol = 1e-6;
+
+}  // namespace
+
+struct ModelPredictiveController::Impl {
+  Impl(const MpcOptions& o, double T, std::unique_ptr<SolverBackend> b)
+      : options(o), period(T), backend(std::move(b)), problem(o, T), fd(problem) {
+    if (!backend) backend = makeNloptBackend(o);
+    callbacks = o.gradient == MpcGradient::kAnalytic ? static_cast<NlpCallbacks*>(&problem)
+                                                     : static_cast<NlpCallbacks*>(&fd);
+    const int n = o.horizon;
+    problem.bounds(lower, upper);
+    x.setZero(problem.dimension());
+    cons.setZero(problem.numInequalities());
+    plan.setZero(2, n);
+    start.setZero(2, n);
+    candidate.setZero(2, n);
+    shift = T / o.predictionPeriod(T);
+  }
+
+  void coldStart();
+  void shiftedPlan(Eigen::Matrix2Xd& out) const;
+  SolveSummary attempt(MpcResult& r);
+  int classify(const SolveSummary& s);
+  Twist2 safeStop(const Twist2& u_prev) const;
+
+  MpcOptions options;
+  double period;
+  std::unique_ptr<SolverBackend> backend;
+  MpcProblem problem;
+  FiniteDifferenceNlp fd;
+  NlpCallbacks* callbacks = nullptr;
+  Eigen::VectorXd x, lower, upper, cons;
+  Eigen::Matrix2Xd plan, start, candidate;
+  double shift = 1.0;  // plan shift per control step, in prediction steps (T / dt_pred)
+  bool has_plan = false;
+  int plan_age = 0;  // consecutive steps served from an old plan (rung 3)
+};
+
+void ModelPredictiveController::Impl::coldStart() {
+  for (int j = 0; j < options.horizon; ++j) {
+    start.col(j) = problem.feedForward(j).cwiseMax(options.u_min).cwiseMin(options.u_max);
+  }
+}
+
+// The previous plan advanced by one control period (linear interpolation when dt_pred > T).
+void ModelPredictiveController::Impl::shiftedPlan(Eigen::Matrix2Xd& out) const {
+  const int n = options.horizon;
+  for (int j = 0; j < n; ++j) {
+    const double p = std::min(j + shift, static_cast<double>(n - 1));
+    const int i0 = static_cast<int>(std::floor(p));
+    const int i1 = std::min(i0 + 1, n - 1);
+    const double a = p - i0;
+    out.col(j) = (1.0 - a) * plan.col(i0) + a * plan.col(i1);
+  }
+}
+
+SolveSummary ModelPredictiveController::Impl::attempt(MpcResult& r) {
+  problem.variablesFromInputs(start, x.data());
+  SolveSummary s;
+  try {
+    s = backend->minimize(*callbacks, x, lower, upper);
+  } catch (const std::exception& e) {  // a backend must not throw, but one that does is contained
+    s.status = SolveStatus::kFailure;
+    s.message = std::string("backend threw: ") + e.what();
+  } catch (...) {
+    s.status = SolveStatus::kFailure;
+    s.message = "backend threw a non-standard exception";
+  }
+  r.summary.evaluations += s.evaluations;
+  r.summary.solve_time_s += s.solve_time_s;
+  return s;
+}
+
+// 0 = converged and feasible, 1 = not converged but a usable iterate, -1 = rejected.
+int ModelPredictiveController::Impl::classify(const SolveSummary& s) {
+  const bool converged = s.status == SolveStatus::kOk;
+  const bool budget =
+      s.status == SolveStatus::kMaxEvaluations || s.status == SolveStatus::kTimeLimit;
+  if ((!converged && !budget) || x.size() != lower.size() || !x.allFinite()) return -1;
+  if (((x - upper).array() > kAcceptTol).any() || ((lower - x).array() > kAcceptTol).any()) {
+    return -1;
+  }
+  if (cons.size() > 0) {
+    problem.inequalities(x.data(), cons.data(), nullptr);
+    if (!cons.allFinite() || cons.maxCoeff() > kAcceptTol) return -1;
+  }
+  problem.inputsFromVariables(x.data(), candidate);
+  if (!candidate.allFinite()) return -1;
+  return converged ? 0 : 1;
+}
+
+// Rung 4: brake towards zero within the increment bounds, scaled to one control period.
+Twist2 ModelPredictiveController::Impl::safeStop(const Twist2& u_prev) const {
+  Twist2 u = u_prev;
+  for (int c = 0; c < 2; ++c) {
+    if (u(c) > 0.0) u(c) = std::max(0.0, u(c) + options.du_min(c) * shift);
+    if (u(c) < 0.0) u(c) = std::min(0.0, u(c) + options.du_max(c) * shift);
+  }
+  return u.cwiseMax(options.u_min).cwiseMin(options.u_max);
+}
+
+ModelPredictiveController::ModelPredictiveController(const MpcOptions& options,
+                                                     double control_period_s,
+                                                     std::unique_ptr<SolverBackend> backend)
+    : impl_(std::make_unique<Impl>(options, control_period_s, std::move(backend))) {}
+
+ModelPredictiveController::~ModelPredictiveController() = default;
+ModelPredictiveController::ModelPredictiveController(ModelPredictiveController&&) noexcept =
+    default;
+ModelPredictiveController& ModelPredictiveController::operator=(
+    ModelPredictiveController&&) noexcept = default;
+
+const MpcOptions& ModelPredictiveController::options() const { return impl_->options; }
+const Eigen::Matrix2Xd& ModelPredictiveController::plan() const { return impl_->plan; }
+
+void ModelPredictiveController::reset() {
+  impl_->has_plan = false;
+  impl_->plan_age = 0;
+}
+
+MpcResult ModelPredictiveController::step(const MpcInput& in) {
+  Impl& m = *impl_;
+  m.problem.update(in.pose, in.reference, in.preview, in.u_prev);
+  MpcResult r;
+  const bool warm = m.options.warm_start && m.has_plan;
+  if (warm) {
+    m.shiftedPlan(m.start);
+  } else {
+    m.coldStart();
+  }
+  SolveSummary s = m.attempt(r);
+  int rung = m.classify(s);
+  if (rung < 0 && warm) {
+    m.coldStart();
+    s = m.attempt(r);
+    rung = m.classify(s) >= 0 ? kRungColdStart : -1;
+  }
+  if (rung >= 0) {
+    m.plan = m.candidate;
+    m.has_plan = true;
+    m.plan_age = 0;
+    r.u_m = m.plan.col(0);
+  } else if (m.has_plan && m.plan_age < m.options.horizon) {
+    rung = kRungPreviousPlan;
+    m.shiftedPlan(m.candidate);
+    m.plan = m.candidate;
+    ++m.plan_age;
+    r.u_m = m.plan.col(0);
+  } else {
+    rung = kRungSafeStop;
+    m.has_plan = false;
+    r.u_m = m.safeStop(in.u_prev);
+  }
+  r.summary.status = s.status;
+  r.summary.message = std::move(s.message);
+  r.summary.cost = s.cost;
+  r.fallback_rung = rung;
+  r.gamma = m.problem.relaxingFactor(r.u_m - in.u_prev);
+  return r;
+}
+
+}  // namespace agtrack
