@@ -50,9 +50,15 @@ struct ModelPredictiveController::Impl {
   int plan_age = 0;  // consecutive steps served from an old plan (rung 3)
 };
 
+// Feed-forward (v_r, w_r), rate limited from u_m(k-1) by the hard du bounds and clamped to the
+// input bounds: a start without slack, close to the optimum even when a jump is demanded (the
+// eliminated slack is only C1, and SLSQP converges slowly across its kink).
 void ModelPredictiveController::Impl::coldStart() {
+  Twist2 u = problem.previousInput();
   for (int j = 0; j < options.horizon; ++j) {
-    start.col(j) = problem.feedForward(j).cwiseMax(options.u_min).cwiseMin(options.u_max);
+    const Twist2 ff = problem.feedForward(j).cwiseMax(options.u_min).cwiseMin(options.u_max);
+    u = ff.cwiseMax(u + options.du_min).cwiseMin(u + options.du_max);
+    start.col(j) = u.cwiseMax(options.u_min).cwiseMin(options.u_max);
   }
 }
 

@@ -41,10 +41,16 @@ struct MpcOptions {
 
   /// V of eq. 22 on [e_long, e_lat, e_theta] (unicycle) or [e, theta_e, unused] (polar). The
   /// paper's third entry (disturbance-estimate error) is predicted as 0 (design notes erratum 5).
-  Eigen::Matrix3d V = Eigen::Vector3d(10.0, 10.0, 1.0).asDiagonal();
-  double terminal_factor = 1.0;  ///< multiplies V at the last prediction step
-  Eigen::Matrix2d Y = Eigen::Vector2d(0.1, 0.1).asDiagonal();      ///< on du (eq. 22)
-  Eigen::Matrix2d W = Eigen::Vector2d(100.0, 100.0).asDiagonal();  ///< on gamma (eq. 22)
+  /// The heading weight is small on purpose: with Euler steps on a curve the exact-tracking
+  /// heading leads the reference by w T / 2, and a large V(2,2) trades position error for it.
+  Eigen::Matrix3d V = Eigen::Vector3d(10.0, 10.0, 0.1).asDiagonal();
+  /// Multiplies V at the last prediction step: a short horizon (0.4 s) needs it for lateral
+  /// convergence (measured: 20 s circle, final error 0.47 mm at 1, 0.23 mm at 10).
+  double terminal_factor = 10.0;
+  Eigen::Matrix2d Y = Eigen::Vector2d(0.1, 0.1).asDiagonal();  ///< on du (eq. 22)
+  /// On gamma (eq. 22). W / c^2 is the price of an increment beyond its bound; much stiffer
+  /// values make the eliminated (C1) slack ill-conditioned for quasi-Newton solvers.
+  Eigen::Matrix2d W = Eigen::Vector2d(1.0, 1.0).asDiagonal();
 
   // eq. 23. Defaults: QBot 2 / Kobuki limits (design notes erratum 7); du per prediction step.
   Eigen::Vector2d u_min{-0.7, -3.14159265358979323846};
@@ -67,9 +73,9 @@ struct MpcOptions {
   MpcGradient gradient = MpcGradient::kAnalytic;
   double xtol_rel = 1e-6;
   double ftol_rel = 1e-10;
-  int max_evaluations = 200;
-  double max_solve_time_s = 0.0;                  ///< wall budget per solve; 0 = none
-  bool warm_start = true;                         ///< start from the shifted previous plan
+  int max_evaluations = 1000;     ///< start-up transients with active slack need ~850 (SLSQP)
+  double max_solve_time_s = 0.0;  ///< wall budget per solve; 0 = none
+  bool warm_start = true;         ///< start from the shifted previous plan
   Integration integration = Integration::kEuler;  ///< unicycle prediction (eq. 1 is Euler)
 
   /// Throws std::invalid_argument "mpc.<key> = <value>: <rule>" for the first broken rule.
