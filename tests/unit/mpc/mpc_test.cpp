@@ -35,8 +35,8 @@ TEST(ModelPredictiveController, StraightLineWithZeroErrorGivesFeedForwardInput) 
   const LineReference line(Pose2(1.0, -2.0, 0.4), 0.5);
   std::vector<ReferenceSample> preview;
   // Started from rest the slack and du cost act; from u_prev = (v_r, 0) nothing should move.
-  const MpcInput in = inputAt(line, 3.0, line.at(3.0).pose(), Twist2(0.5, 0.0), kT, o.horizon,
-                              preview);
+  const MpcInput in =
+      inputAt(line, 3.0, line.at(3.0).pose(), Twist2(0.5, 0.0), kT, o.horizon, preview);
   const MpcResult r = mpc.step(in);
   EXPECT_EQ(r.summary.status, SolveStatus::kOk) << r.summary.message;
   EXPECT_EQ(r.fallback_rung, kRungSolved);
