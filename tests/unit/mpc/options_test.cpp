@@ -1,0 +1,108 @@
+#include "agtrack/mpc/options.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace agtrack {
+namespace {
+
+// Expects validate() to throw std::invalid_argument whose message starts with "mpc.<key> = ".
+void expectRejected(const std::function<void(MpcOptions&)>& edit, const std::string& key,
+                    double T = 0.02) {
+  MpcOptions o;
+  edit(o);
+  try {
+    o.validate(T);
+    ADD_FAILURE() << "no exception for mpc." << key;
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("mpc." + key + " = ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(": "), std::string::npos) << msg;
+  }
+}
+
+TEST(MpcOptions, DefaultsAreValid) { EXPECT_NO_THROW(MpcOptions{}.validate(0.02)); }
+
+TEST(MpcOptions, PredictionPeriodDefaultsToControlPeriod) {
+  MpcOptions o;
+  EXPECT_DOUBLE_EQ(o.predictionPeriod(0.02), 0.02);
+  o.dt_pred = 0.1;
+  EXPECT_DOUBLE_EQ(o.predictionPeriod(0.02), 0.1);
+  EXPECT_NO_THROW(o.validate(0.02));
+}
+
+TEST(MpcOptions, RejectsPredictionPeriodThatIsNotAMultipleOfT) {
+  expectRejected([](MpcOptions& o) { o.dt_pred = 0.03; }, "dt_pred");
+  expectRejected([](MpcOptions& o) { o.dt_pred = 0.01; }, "dt_pred");
+  expectRejected([](MpcOptions& o) { o.dt_pred = -0.04; }, "dt_pred");
+}
+
+TEST(MpcOptions, RejectsBadHorizonAndPeriod) {
+  expectRejected([](MpcOptions& o) { o.horizon = 0; }, "horizon");
+  expectRejected([](MpcOptions&) {}, "control_period", 0.0);
+}
+
+TEST(MpcOptions, RejectsBadWeights) {
+  expectRejected([](MpcOptions& o) { o.V(0, 0) = -1.0; }, "V");
+  expectRejected([](MpcOptions& o) { o.Y(0, 1) = 0.5; }, "Y");  // not symmetric
+  expectRejected([](MpcOptions& o) { o.W.setZero(); }, "W");
+  expectRejected(
+      [](MpcOptions& o) {
+        o.W(0, 1) = o.W(1, 0) = -0.1;  // positive definite, but breaks the slack elimination
+      },
+      "W");
+  expectRejected([](MpcOptions& o) { o.terminal_factor = 0.0; }, "terminal_factor");
+}
+
+TEST(MpcOptions, AcceptsNegativeWOffDiagonalInLiteralFormulation) {
+  MpcOptions o;
+  o.formulation = MpcFormulation::kLiteral;
+  o.W(0, 1) = o.W(1, 0) = -0.1;
+  EXPECT_NO_THROW(o.validate(0.02));
+}
+
+TEST(MpcOptions, RejectsBadBounds) {
+  expectRejected([](MpcOptions& o) { o.u_min(0) = 1.0; }, "u_min");
+  expectRejected([](MpcOptions& o) { o.u_min(1) = 0.1; }, "u_min");  // zero must be admissible
+  expectRejected([](MpcOptions& o) { o.du_max(0) = 0.0; }, "du_max");
+  expectRejected([](MpcOptions& o) { o.c_min(1) = 0.0; }, "c_min");
+  expectRejected([](MpcOptions& o) { o.c_max(0) = -0.05; }, "c_max");
+  expectRejected(
+      [](MpcOptions& o) {
+        o.state_bounds = true;
+        o.p_min(2) = 5.0;
+      },
+      "p_min");
+}
+
+TEST(MpcOptions, RejectsLbfgsWithConstraints) {
+  expectRejected(
+      [](MpcOptions& o) {
+        o.algorithm = MpcAlgorithm::kLbfgs;
+        o.formulation = MpcFormulation::kLiteral;
+      },
+      "algorithm");
+  expectRejected(
+      [](MpcOptions& o) {
+        o.algorithm = MpcAlgorithm::kLbfgs;
+        o.state_bounds = true;
+      },
+      "algorithm");
+}
+
+TEST(MpcOptions, RejectsBadSolverSettings) {
+  expectRejected([](MpcOptions& o) { o.max_evaluations = 0; }, "max_evaluations");
+  expectRejected([](MpcOptions& o) { o.max_solve_time_s = -1.0; }, "max_solve_time_s");
+  expectRejected(
+      [](MpcOptions& o) {
+        o.xtol_rel = 0.0;
+        o.ftol_rel = 0.0;
+      },
+      "xtol_rel");
+}
+
+}  // namespace
+}  // namespace agtrack
