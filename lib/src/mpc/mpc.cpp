@@ -6,6 +6,7 @@
 
 #include "agtrack/mpc/problem.hpp"
 #include "finite_difference.hpp"
+#include "preconditioned.hpp"
 
 namespace agtrack {
 namespace {
@@ -17,14 +18,29 @@ constexpr double kAcceptTol = 1e-6;
 
 struct ModelPredictiveController::Impl {
   Impl(const MpcOptions& o, double T, std::unique_ptr<SolverBackend> b)
-      : options(o), period(T), backend(std::move(b)), problem(o, T), fd(problem) {
+      : options(o), period(T), backend(std::move(b)), problem(o, T) {
     if (!backend) backend = makeNloptBackend(o);
-    callbacks = o.gradient == MpcGradient::kAnalytic ? static_cast<NlpCallbacks*>(&problem)
-                                                     : static_cast<NlpCallbacks*>(&fd);
+    NlpCallbacks* base = &problem;
+    if (o.precondition && o.formulation == MpcFormulation::kReduced &&
+        o.algorithm != MpcAlgorithm::kLbfgs) {
+      pre = std::make_unique<PreconditionedNlp>(problem, o);
+      base = pre.get();
+    }
+    analytic = base;
+    callbacks = base;
+    if (o.gradient == MpcGradient::kFiniteDifference) {
+      fd = std::make_unique<FiniteDifferenceNlp>(*base);
+      callbacks = fd.get();
+    }
     const int n = o.horizon;
-    problem.bounds(lower, upper);
-    x.setZero(problem.dimension());
-    cons.setZero(problem.numInequalities());
+    if (pre) {
+      lower.setConstant(pre->dimension(), -HUGE_VAL);
+      upper.setConstant(pre->dimension(), HUGE_VAL);
+    } else {
+      problem.bounds(lower, upper);
+    }
+    x.setZero(base->dimension());
+    cons.setZero(base->numInequalities());
     plan.setZero(2, n);
     start.setZero(2, n);
     candidate.setZero(2, n);
@@ -41,8 +57,10 @@ struct ModelPredictiveController::Impl {
   double period;
   std::unique_ptr<SolverBackend> backend;
   MpcProblem problem;
-  FiniteDifferenceNlp fd;
-  NlpCallbacks* callbacks = nullptr;
+  std::unique_ptr<PreconditionedNlp> pre;   // null unless options.precondition applies
+  std::unique_ptr<FiniteDifferenceNlp> fd;  // null unless kFiniteDifference
+  NlpCallbacks* analytic = nullptr;         // the problem the solver sees, exact derivatives
+  NlpCallbacks* callbacks = nullptr;        // what the backend is given (analytic or fd)
   Eigen::VectorXd x, lower, upper, cons;
   Eigen::Matrix2Xd plan, start, candidate;
   double shift = 1.0;  // plan shift per control step, in prediction steps (T / dt_pred)
@@ -75,7 +93,11 @@ void ModelPredictiveController::Impl::shiftedPlan(Eigen::Matrix2Xd& out) const {
 }
 
 SolveSummary ModelPredictiveController::Impl::attempt(MpcResult& r) {
-  problem.variablesFromInputs(start, x.data());
+  if (pre) {
+    pre->prepare(start, x.data());
+  } else {
+    problem.variablesFromInputs(start, x.data());
+  }
   SolveSummary s;
   try {
     s = backend->minimize(*callbacks, x, lower, upper);
@@ -101,10 +123,18 @@ int ModelPredictiveController::Impl::classify(const SolveSummary& s) {
     return -1;
   }
   if (cons.size() > 0) {
-    problem.inequalities(x.data(), cons.data(), nullptr);
+    analytic->inequalities(x.data(), cons.data(), nullptr);
     if (!cons.allFinite() || cons.maxCoeff() > kAcceptTol) return -1;
   }
-  problem.inputsFromVariables(x.data(), candidate);
+  if (pre) {
+    pre->inputs(x.data(), candidate);
+    // The box is a constraint in z, met within kAcceptTol: make it exact.
+    for (int j = 0; j < options.horizon; ++j) {
+      candidate.col(j) = candidate.col(j).cwiseMax(options.u_min).cwiseMin(options.u_max);
+    }
+  } else {
+    problem.inputsFromVariables(x.data(), candidate);
+  }
   if (!candidate.allFinite()) return -1;
   return converged ? 0 : 1;
 }

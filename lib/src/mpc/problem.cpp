@@ -24,7 +24,7 @@ MpcProblem::MpcProblem(const MpcOptions& options, double control_period_s)
   U_.setZero(2, n_);
   gU_.setZero(2, n_);
   states_.setZero(s_, n_);
-  if (options.state_bounds) dS_dU_.setZero(s_ * n_, 2 * n_);
+  dS_dU_.setZero(s_ * n_, 2 * n_);
   A_.assign(static_cast<size_t>(n_), Eigen::Matrix3d::Identity());
   J_.assign(static_cast<size_t>(n_), Eigen::Matrix3d::Identity());
   B_.assign(static_cast<size_t>(n_), Eigen::Matrix<double, 3, 2>::Zero());

@@ -70,6 +70,11 @@ struct MpcOptions {
 
   MpcFormulation formulation = MpcFormulation::kReduced;
   MpcAlgorithm algorithm = MpcAlgorithm::kSlsqp;
+  /// kReduced with a constraint-capable algorithm (not kLbfgs): solve in z with U = U_ref + P z,
+  /// P = L^-T from the Gauss-Newton Hessian L L' at the start plan. Same optimum; SLSQP then
+  /// needs a few iterations instead of ~2n (its initial Hessian is the identity). The input box
+  /// becomes 4n linear inequalities. Ignored for kLiteral and kLbfgs.
+  bool precondition = true;
   MpcGradient gradient = MpcGradient::kAnalytic;
   double xtol_rel = 1e-6;
   double ftol_rel = 1e-10;

@@ -52,6 +52,10 @@ class MpcProblem final : public NlpCallbacks {
   /// Reference input (v_r, w_r) over prediction step j: the feed-forward u_m converges to.
   Twist2 feedForward(int j) const;
   const Twist2& previousInput() const { return u_prev_; }
+  /// Gauss-Newton Hessian of cost() with respect to the plan U (stacked as in kReduced, 2n x 2n)
+  /// at U, with the slack terms of the increments that are beyond their bounds at U. Used to
+  /// precondition the solver (mpc/preconditioned.hpp); writes into a preallocated H.
+  void gaussNewtonHessian(const Eigen::Matrix2Xd& U, Eigen::MatrixXd& H);
   /// Predicted bounded states S (s x n) of the last cost() or inequalities() call.
   const Eigen::MatrixXd& predictedStates() const { return states_; }
 
