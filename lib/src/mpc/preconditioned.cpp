@@ -19,8 +19,7 @@ PreconditionedNlp::PreconditionedNlp(MpcProblem& problem, const MpcOptions& opti
 
 void PreconditionedNlp::prepare(const Eigen::Matrix2Xd& U_ref, double* z0) {
   problem_.gaussNewtonHessian(U_ref, H_);
-  // A small ridge keeps L well defined when Y is only semidefinite.
-  H_.diagonal().array() += 1e-9 * (1.0 + H_.diagonal().maxCoeff());
+  H_.diagonal().array() += kRidge * (1.0 + H_.diagonal().maxCoeff());
   llt_.compute(H_);
   P_.setIdentity();
   if (llt_.info() == Eigen::Success) {

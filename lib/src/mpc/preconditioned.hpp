@@ -16,6 +16,10 @@ namespace agtrack {
 
 class PreconditionedNlp final : public NlpCallbacks {
  public:
+  /// Relative ridge added to the Hessian diagonal, so that L exists when Y is only semidefinite:
+  /// H + kRidge (1 + max diag H) I is factored.
+  static constexpr double kRidge = 1e-9;
+
   PreconditionedNlp(MpcProblem& problem, const MpcOptions& options);
 
   /// Builds P from the curvature at the plan U_ref (2 x n) and writes its coordinates to z0.

@@ -94,18 +94,23 @@ TEST_P(FormulationEquivalence, LiteralAndReducedReachTheSameOptimum) {
   const double t = 2.0;
   const Pose2 pose = circle.at(t).pose() + Pose2(0.02, -0.03, 0.1);
   const Twist2 u_prev = c == 1 ? Twist2::Zero() : Twist2(0.3, 0.3);
-  MpcResult results[2];
-  for (int f = 0; f < 2; ++f) {
-    o.formulation = f == 0 ? MpcFormulation::kReduced : MpcFormulation::kLiteral;
+  // Reduced (preconditioned, the default), reduced plain, literal.
+  MpcResult results[3];
+  for (int f = 0; f < 3; ++f) {
+    o.formulation = f == 2 ? MpcFormulation::kLiteral : MpcFormulation::kReduced;
+    o.precondition = f == 0;
     ModelPredictiveController mpc(o, kT);
     std::vector<ReferenceSample> preview;
     results[f] = mpc.step(inputAt(circle, t, pose, u_prev, kT, o.horizon, preview));
     EXPECT_EQ(results[f].fallback_rung, kRungSolved) << results[f].summary.message;
   }
-  EXPECT_NEAR(results[0].summary.cost, results[1].summary.cost,
-              1e-6 * (1.0 + results[0].summary.cost));
-  EXPECT_LT((results[0].u_m - results[1].u_m).norm(), 1e-4);
-  EXPECT_LT((results[0].gamma - results[1].gamma).norm(), 1e-3);
+  for (int f = 1; f < 3; ++f) {
+    EXPECT_NEAR(results[0].summary.cost, results[f].summary.cost,
+                1e-6 * (1.0 + results[0].summary.cost))
+        << "variant " << f;
+    EXPECT_LT((results[0].u_m - results[f].u_m).norm(), 1e-4) << "variant " << f;
+    EXPECT_LT((results[0].gamma - results[f].gamma).norm(), 1e-3) << "variant " << f;
+  }
   if (c == 1) {
     EXPECT_GT(results[0].gamma(0), 1e-3);  // the slack is active in this case
   }

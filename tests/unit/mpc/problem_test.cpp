@@ -147,6 +147,37 @@ TEST(MpcProblem, LiteralAndReducedCostsAgreeAtMinimalSlack) {
   }
 }
 
+TEST(MpcProblem, GaussNewtonHessianIsExactForPolarModelWithSlackActive) {
+  // The polar prediction is linear in U, so the cost is piecewise quadratic and the Gauss-Newton
+  // Hessian (with the active slack terms) is its exact Hessian: compare with differences of the
+  // analytic gradient.
+  MpcOptions o;
+  o.model = MpcModel::kPolar;
+  o.horizon = 6;
+  o.V << 10, 1, 0, 1, 8, 0, 0, 0, 1;
+  o.Y << 0.5, 0.1, 0.1, 0.3;
+  MpcProblem p(o, 0.02);
+  std::mt19937 rng(9);
+  RandomStep s = randomStep(rng, o.horizon, 0.02);
+  p.update(s.pose, s.now, &s.preview, s.u_prev);
+  Eigen::VectorXd u = randomVariables(rng, p, false);
+  Eigen::Matrix2Xd U = Eigen::Map<const Eigen::Matrix2Xd>(u.data(), 2, o.horizon);
+  Eigen::MatrixXd H;
+  p.gaussNewtonHessian(U, H);
+  const int N = p.dimension();
+  Eigen::VectorXd gp(N), gm(N);
+  const double h = 1e-7;
+  for (int i = 0; i < N; ++i) {
+    Eigen::VectorXd up = u, um = u;
+    up(i) += h;
+    um(i) -= h;
+    p.cost(up.data(), gp.data());
+    p.cost(um.data(), gm.data());
+    const Eigen::VectorXd col = (gp - gm) / (2 * h);
+    EXPECT_LT((col - H.col(i)).norm(), 1e-5 * (1.0 + col.norm())) << "column " << i;
+  }
+}
+
 TEST(MpcProblem, RelaxingFactorIsZeroInsideAndLinearOutsideTheIncrementBounds) {
   MpcOptions o;  // du in [-0.05, 0.05] x [-0.2, 0.2], c = -+0.05
   MpcProblem p(o, 0.02);
