@@ -1,17 +1,20 @@
 // Solve time per MPC step in a warm-started tracking loop: circle v = 0.3 m/s, w = 0.3 rad/s,
 // T = 0.02 s, plant = unicycleStep (Euler), start 2 cm / 0.05 rad off the reference. Each
 // benchmark iteration is one control step; after 20 s the loop restarts. Counters give the
-// per-step wall time of ModelPredictiveController::step (median, p99, max, in ms), the mean
-// number of cost evaluations and the number of steps that used a fallback.
+// per-step time of ModelPredictiveController::step in ms: wall (median_ms, p99_ms, max_ms) and
+// thread CPU time (cpu_median_ms, cpu_p99_ms, cpu_max_ms; robust to other load on a shared
+// machine), the mean number of cost evaluations and the number of steps that used a fallback.
 //
 // Arguments: model (0 unicycle, 1 polar), n, algorithm (MpcAlgorithm), gradient (0 analytic,
 // 1 finite differences: the in-run baseline), start (0 near the reference, 1 offset start
-// 0.14 m / 0.3 rad with the robot at rest: the start-up transient with active slack).
+// 0.14 m / 0.3 rad with the robot at rest: the start-up transient with active slack), pre
+// (MpcOptions::precondition; 0 = the plain reduced formulation, the design notes' baseline).
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include "agtrack/model/tracking_error.hpp"
@@ -32,8 +35,8 @@ class TrackingLoop {
     restart();
   }
 
-  // One control step; returns the wall time of step() [s].
-  double step() {
+  // One control step; returns the wall time of step() [s] and its thread CPU time in `cpu`.
+  double step(double& cpu) {
     if (k_ == kLoopSteps) restart();
     MpcInput in;
     in.t = k_ * kT;
@@ -42,10 +45,12 @@ class TrackingLoop {
     in.preview = &preview_;
     in.pose = pose_;
     in.u_prev = u_;
+    const double cpu0 = threadCpuTime();
     const auto start = std::chrono::steady_clock::now();
     const MpcResult r = mpc_.step(in);
     const double dt =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu = threadCpuTime() - cpu0;
     evaluations_ += r.summary.evaluations;
     fallbacks_ += r.fallback_rung != kRungSolved;
     u_ = r.u_m;
@@ -55,6 +60,11 @@ class TrackingLoop {
     return dt;
   }
   long evaluations() const { return evaluations_; }
+  static double threadCpuTime() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
   long fallbacks() const { return fallbacks_; }
 
  private:
@@ -89,11 +99,20 @@ void BM_MpcStep(benchmark::State& state) {
   o.horizon = static_cast<int>(state.range(1));
   o.algorithm = static_cast<MpcAlgorithm>(state.range(2));
   o.gradient = state.range(3) == 0 ? MpcGradient::kAnalytic : MpcGradient::kFiniteDifference;
+  o.precondition = state.range(5) != 0;
   TrackingLoop loop(o, state.range(4) != 0);
-  std::vector<double> times;
+  std::vector<double> times, cpu_times;
   times.reserve(100000);
-  for (auto _ : state) times.push_back(loop.step());
+  cpu_times.reserve(100000);
+  double cpu = 0.0;
+  for (auto _ : state) {
+    times.push_back(loop.step(cpu));
+    cpu_times.push_back(cpu);
+  }
   if (times.empty()) return;
+  state.counters["cpu_median_ms"] = 1e3 * percentile(cpu_times, 0.5);
+  state.counters["cpu_p99_ms"] = 1e3 * percentile(cpu_times, 0.99);
+  state.counters["cpu_max_ms"] = 1e3 * *std::max_element(cpu_times.begin(), cpu_times.end());
   state.counters["median_ms"] = 1e3 * percentile(times, 0.5);
   state.counters["p99_ms"] = 1e3 * percentile(times, 0.99);
   state.counters["max_ms"] = 1e3 * *std::max_element(times.begin(), times.end());
@@ -106,11 +125,13 @@ constexpr int kLbfgs = static_cast<int>(MpcAlgorithm::kLbfgs);
 constexpr int kMma = static_cast<int>(MpcAlgorithm::kMma);
 
 BENCHMARK(BM_MpcStep)
-    ->ArgNames({"model", "n", "alg", "fd", "offset"})
-    ->ArgsProduct({{0, 1}, {10, 20, 40}, {kSlsqp, kLbfgs}, {0, 1}, {0}})
-    ->Args({0, 20, kMma, 0, 0})
-    ->Args({0, 20, kSlsqp, 0, 1})
-    ->Args({0, 20, kLbfgs, 0, 1})
+    ->ArgNames({"model", "n", "alg", "fd", "offset", "pre"})
+    ->ArgsProduct({{0, 1}, {10, 20, 40}, {kSlsqp, kLbfgs}, {0, 1}, {0}, {1}})
+    ->ArgsProduct({{0}, {10, 20, 40}, {kSlsqp}, {0, 1}, {0}, {0}})
+    ->Args({0, 20, kMma, 0, 0, 1})
+    ->Args({0, 20, kMma, 0, 0, 0})
+    ->Args({0, 20, kSlsqp, 0, 1, 1})
+    ->Args({0, 20, kLbfgs, 0, 1, 1})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
