@@ -1,0 +1,35 @@
+#pragma once
+// Axis scaling: data ranges, padded axis limits, "nice" 1-2-5 ticks and noise-free tick labels.
+// Pure functions so they can be tested without rendering anything.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace agtrack {
+
+/// Finite minimum and maximum of `values`; NaN and +-inf entries are ignored. With no finite
+/// entry the result is the empty range {+inf, -inf} (lo > hi), which merges correctly with
+/// std::min/std::max when several series are combined.
+std::pair<double, double> dataRange(const std::vector<double>& values);
+
+/// Axis limits for data spanning [lo, hi]: widened by `padding_fraction` of the span on each
+/// side. An empty range (lo > hi) gives [0, 1]; a constant (or numerically constant) range is
+/// widened around its value by 5 % of its magnitude, or by 1 when the value is 0.
+std::pair<double, double> axisRange(double lo, double hi, double padding_fraction = 0.05);
+
+/// Step of the ticks `niceTicks` returns for the same arguments: 1, 2 or 5 times a power of 10,
+/// the smallest one that puts at most `max_ticks` ticks inside [lo, hi].
+double niceStep(double lo, double hi, int max_ticks);
+
+/// Multiples of `niceStep(lo, hi, max_ticks)` inside [lo, hi] (ascending; lo and hi may come in
+/// either order). A degenerate range lo == hi yields {lo}. Throws std::invalid_argument for
+/// non-finite bounds or max_ticks < 2.
+std::vector<double> niceTicks(double lo, double hi, int max_ticks);
+
+/// Label for a tick `value` on an axis whose ticks are `step` apart: as many decimals as the
+/// step needs and no more (0.1, not 0.100000001), "0" for values within rounding of zero, and
+/// mantissa-exponent form ("2e11", "5e-13", "1.5e12") when the step is >= 1e5 or < 1e-4.
+std::string formatTick(double value, double step);
+
+}  // namespace agtrack

@@ -1,0 +1,157 @@
+#include "canvas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace agtrack::plot_detail {
+namespace {
+
+constexpr int kFontFace = cv::FONT_HERSHEY_SIMPLEX;
+// Sub-pixel bits passed to OpenCV so anti-aliased lines sit where the data says.
+constexpr int kShift = 4;
+constexpr double kShiftScale = 1 << kShift;
+constexpr double kDashOn = 9.0, kDashOff = 6.0;
+// Segments are clipped to the image grown by this margin, keeping thick line ends intact.
+constexpr double kClipMargin = 8.0;
+
+cv::Point fixedPoint(cv::Point2d p) {
+  return {static_cast<int>(std::lround(p.x * kShiftScale)),
+          static_cast<int>(std::lround(p.y * kShiftScale))};
+}
+
+// Liang-Barsky clip of segment a-b against [x0, x1] x [y0, y1]; false if nothing is left.
+bool clipSegment(cv::Point2d& a, cv::Point2d& b, double x0, double y0, double x1, double y1) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - x0, x1 - a.x, a.y - y0, y1 - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return false;
+  }
+  const cv::Point2d start = a;
+  a = start + t0 * cv::Point2d(dx, dy);
+  b = start + t1 * cv::Point2d(dx, dy);
+  return true;
+}
+
+void drawSegment(cv::Mat& img, cv::Point2d a, cv::Point2d b, const cv::Scalar& color,
+                 int thickness) {
+  if (!clipSegment(a, b, -kClipMargin, -kClipMargin, img.cols + kClipMargin,
+                   img.rows + kClipMargin)) {
+    return;
+  }
+  cv::line(img, fixedPoint(a), fixedPoint(b), color, thickness, cv::LINE_AA, kShift);
+}
+
+}  // namespace
+
+cv::Size textSize(const std::string& text, const Font& font) {
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, kFontFace, font.scale, font.thickness, &baseline);
+  return {size.width, size.height + baseline};
+}
+
+void drawText(cv::Mat& img, const std::string& text, cv::Point2d anchor, const Font& font,
+              const Color& color, HAlign h, VAlign v) {
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, kFontFace, font.scale, font.thickness, &baseline);
+  double x = anchor.x;
+  if (h == HAlign::kCenter) x -= size.width / 2.0;
+  if (h == HAlign::kRight) x -= size.width;
+  // putText's origin is the baseline; descenders hang below it by `baseline`.
+  double y = anchor.y + size.height;
+  if (v == VAlign::kCenter) y = anchor.y + (size.height - baseline) / 2.0;
+  if (v == VAlign::kBottom) y = anchor.y - baseline;
+  cv::putText(img, text,
+              cv::Point(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y))),
+              kFontFace, font.scale, bgr(color), font.thickness, cv::LINE_AA);
+}
+
+void drawVerticalText(cv::Mat& img, const std::string& text, cv::Point2d center, const Font& font,
+                      const Color& color) {
+  const cv::Size size = textSize(text, font);
+  cv::Mat horizontal(size.height + 4, size.width + 4, img.type(), cv::Scalar::all(255));
+  drawText(horizontal, text, {2.0, 2.0}, font, color, HAlign::kLeft, VAlign::kTop);
+  cv::Mat vertical;
+  cv::rotate(horizontal, vertical, cv::ROTATE_90_COUNTERCLOCKWISE);
+  cv::Rect target(static_cast<int>(std::lround(center.x - vertical.cols / 2.0)),
+                  static_cast<int>(std::lround(center.y - vertical.rows / 2.0)), vertical.cols,
+                  vertical.rows);
+  const cv::Rect visible = target & cv::Rect(0, 0, img.cols, img.rows);
+  if (visible.empty()) return;
+  // Darkest-wins blending keeps whatever is already drawn under the white text background.
+  cv::Mat dst = img(visible);
+  cv::Mat src = vertical(visible - target.tl());
+  cv::min(dst, src, dst);
+}
+
+void drawPolyline(cv::Mat& img, const std::vector<cv::Point2d>& points, const Color& color,
+                  double width, bool dashed) {
+  const int thickness = std::max(1, static_cast<int>(std::lround(width)));
+  const cv::Scalar c = bgr(color);
+  const double on = kDashOn * std::max(1.0, width / 2.0),
+               off = kDashOff * std::max(1.0, width / 2.0);
+  double phase = 0.0;  // distance walked into the current on+off period
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const cv::Point2d a = points[i - 1], b = points[i];
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    if (!dashed) {
+      drawSegment(img, a, b, c, thickness);
+      continue;
+    }
+    if (!(length < 1e5)) {  // off-screen giant segment: draw solid, the clip keeps it cheap
+      drawSegment(img, a, b, c, thickness);
+      continue;
+    }
+    double s = 0.0;
+    while (s < length) {
+      const bool drawing = phase < on;
+      const double run = std::min(length - s, drawing ? on - phase : on + off - phase);
+      if (drawing)
+        drawSegment(img, a + (b - a) * (s / length), a + (b - a) * ((s + run) / length), c,
+                    thickness);
+      s += run;
+      phase = std::fmod(phase + run, on + off);
+    }
+  }
+}
+
+void drawMarker(cv::Mat& img, cv::Point2d center, const MarkerStyle& style, const Color& color) {
+  if (!(std::abs(center.x) < 1e6 && std::abs(center.y) < 1e6)) return;  // far outside the image
+  const double r = std::max(1.0, style.size / 2.0);
+  const cv::Scalar c = bgr(color);
+  const cv::Point p = fixedPoint(center);
+  const int ri = static_cast<int>(std::lround(r * kShiftScale));
+  switch (style.shape) {
+    case MarkerShape::kCircle:
+      cv::circle(img, p, ri, c, cv::FILLED, cv::LINE_AA, kShift);
+      break;
+    case MarkerShape::kSquare:
+      cv::rectangle(img, p - cv::Point(ri, ri), p + cv::Point(ri, ri), c, cv::FILLED, cv::LINE_AA,
+                    kShift);
+      break;
+    case MarkerShape::kTriangle: {
+      const std::vector<cv::Point> tri = {p + cv::Point(0, -ri), p + cv::Point(ri, ri * 3 / 4),
+                                          p + cv::Point(-ri, ri * 3 / 4)};
+      cv::fillConvexPoly(img, tri, c, cv::LINE_AA, kShift);
+      break;
+    }
+    case MarkerShape::kCross:
+      drawSegment(img, center + cv::Point2d(-r, -r), center + cv::Point2d(r, r), c, 2);
+      drawSegment(img, center + cv::Point2d(-r, r), center + cv::Point2d(r, -r), c, 2);
+      break;
+  }
+}
+
+}  // namespace agtrack::plot_detail

@@ -1,0 +1,153 @@
+// Layout of one panel: tick selection and margins sized from the actual label extents, so
+// labels neither overlap each other nor get clipped by the cell.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "agtrack/plot/ticks.hpp"
+#include "canvas.hpp"
+#include "panel.hpp"
+
+namespace agtrack::plot_detail {
+namespace {
+
+// Above this ratio of magnitude to step the labels would need ~7+ significant digits each.
+constexpr double kOffsetRatio = 1e6;
+constexpr int kMinTicks = 2;
+constexpr int kMaxTicks = 10;
+constexpr int kMinPlotSide = 20;
+
+std::string offsetText(double offset) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%s%.15g", offset >= 0 ? "+" : "", offset);
+  return buffer;
+}
+
+// Power of ten factored out of scientific-range labels so they read 0, 0.5, 1.0 with one
+// "x1e12" note instead of mixing "5e11" and "1.0e12". Limited so labels keep <= 4 digits.
+int commonExponent(const std::vector<double>& shown, double step) {
+  double magnitude = 0.0;
+  for (const double v : shown) magnitude = std::max(magnitude, std::abs(v));
+  const int step_exponent = static_cast<int>(std::floor(std::log10(step) + 1e-9));
+  if (magnitude == 0.0) return step_exponent;
+  return std::min(static_cast<int>(std::floor(std::log10(magnitude) + 1e-9)), step_exponent + 3);
+}
+
+AxisTicks labelTicks(double lo, double hi, int max_ticks) {
+  AxisTicks t;
+  t.values = niceTicks(lo, hi, max_ticks);
+  t.step = niceStep(lo, hi, max_ticks);
+  if (!(t.step > 0.0) || t.values.empty()) {
+    for (const double v : t.values) t.labels.push_back(formatTick(v, 0.0));
+    return t;
+  }
+  const double magnitude = std::max(std::abs(lo), std::abs(hi));
+  const bool offset = magnitude / t.step >= kOffsetRatio;
+  const double k0 = std::round(t.values.front() / t.step);
+  std::vector<double> shown;
+  for (const double v : t.values) {
+    // Relative values come from integer multiples so the huge offset cannot leak rounding noise.
+    shown.push_back(offset ? (std::round(v / t.step) - k0) * t.step : v);
+  }
+  int exponent = 0;
+  if (t.step >= 1e5 || t.step < 1e-4) exponent = commonExponent(shown, t.step);
+  const double scale = std::pow(10.0, exponent);
+  for (const double v : shown) t.labels.push_back(formatTick(v / scale, t.step / scale));
+  if (exponent != 0) t.offset_label = "x1e" + std::to_string(exponent);
+  if (offset) {
+    t.offset_label += (t.offset_label.empty() ? "" : " ") + offsetText(t.values.front());
+  }
+  return t;
+}
+
+int widestLabel(const AxisTicks& t) {
+  int w = 0;
+  for (const auto& label : t.labels) w = std::max(w, textSize(label, kTickFont).width);
+  return w;
+}
+
+// Fewer ticks until neighbouring labels keep a gap (width along x, height along y).
+AxisTicks fitTicks(double lo, double hi, int length_px, bool horizontal) {
+  const int per_tick = horizontal ? 110 : 60;
+  int max_ticks = std::clamp(length_px / per_tick + 1, kMinTicks + 1, kMaxTicks);
+  for (;; --max_ticks) {
+    AxisTicks t = labelTicks(lo, hi, max_ticks);
+    if (max_ticks <= kMinTicks || t.step <= 0.0) return t;
+    const double spacing_px = t.step / (hi - lo) * length_px;
+    const int extent = horizontal ? widestLabel(t) : textSize("0", kTickFont).height;
+    if (spacing_px >= extent + 2 * kPad) return t;
+  }
+}
+
+Limits equalAspect(Limits l, int width, int height) {
+  const double ux = (l.x_hi - l.x_lo) / width, uy = (l.y_hi - l.y_lo) / height;
+  if (ux > uy) {
+    const double c = 0.5 * (l.y_lo + l.y_hi), half = 0.5 * ux * height;
+    l.y_lo = c - half;
+    l.y_hi = c + half;
+  } else {
+    const double c = 0.5 * (l.x_lo + l.x_hi), half = 0.5 * uy * width;
+    l.x_lo = c - half;
+    l.x_hi = c + half;
+  }
+  return l;
+}
+
+int titleBand(const Axes& axes) {
+  return kPad + (axes.title().empty() ? 0 : textSize(axes.title(), kTitleFont).height + kPad);
+}
+
+cv::Rect clampedRect(int x0, int y0, int x1, int y1) {
+  return {x0, y0, std::max(kMinPlotSide, x1 - x0), std::max(kMinPlotSide, y1 - y0)};
+}
+
+}  // namespace
+
+cv::Point2d PanelGeometry::toPixel(double x, double y) const {
+  return {(x - limits.x_lo) / (limits.x_hi - limits.x_lo) * plot.width,
+          (limits.y_hi - y) / (limits.y_hi - limits.y_lo) * plot.height};
+}
+
+PanelGeometry computeGeometry(const Axes& axes, const cv::Rect& cell) {
+  PanelGeometry g;
+  g.cell = cell;
+  const Limits data_limits = axes.limits();
+  const int top = cell.y + titleBand(axes);
+  if (axes.view3d()) {
+    g.plot =
+        clampedRect(cell.x + kPad, top, cell.x + cell.width - kPad, cell.y + cell.height - kPad);
+    g.limits = equalAspect(data_limits, g.plot.width, g.plot.height);
+    return g;
+  }
+  const int label_h = textSize("Ag", kLabelFont).height;
+  const int tick_h = textSize("0", kTickFont).height;
+  // Ticks depend on the plot size and the margins on the tick labels: iterate to a fixed point
+  // (labels change little, so two or three passes settle).
+  g.plot = clampedRect(cell.x + 80, top, cell.x + cell.width - kPad, cell.y + cell.height - 60);
+  for (int pass = 0; pass < 3; ++pass) {
+    g.limits =
+        axes.equalAspect() ? equalAspect(data_limits, g.plot.width, g.plot.height) : data_limits;
+    g.x_ticks = fitTicks(g.limits.x_lo, g.limits.x_hi, g.plot.width, true);
+    g.y_ticks = fitTicks(g.limits.y_lo, g.limits.y_hi, g.plot.height, false);
+    const int left = kPad + (axes.yLabel().empty() ? 0 : label_h + kPad) + widestLabel(g.y_ticks) +
+                     kTickLength + 4;
+    const int offset_row = g.x_ticks.offset_label.empty() ? 0 : tick_h + 4;
+    const int bottom =
+        kTickLength + 4 + tick_h + offset_row + (axes.xLabel().empty() ? 0 : kPad + label_h) + kPad;
+    // Room for the half of the last x label that sticks out past the frame.
+    const int right = kPad + widestLabel(g.x_ticks) / 2;
+    const int offset_band = g.y_ticks.offset_label.empty() ? 0 : tick_h + 4;
+    const cv::Rect plot = clampedRect(cell.x + left, top + offset_band + tick_h / 2,
+                                      cell.x + cell.width - right, cell.y + cell.height - bottom);
+    if (plot == g.plot) break;
+    g.plot = plot;
+  }
+  g.limits =
+      axes.equalAspect() ? equalAspect(data_limits, g.plot.width, g.plot.height) : data_limits;
+  g.x_ticks = fitTicks(g.limits.x_lo, g.limits.x_hi, g.plot.width, true);
+  g.y_ticks = fitTicks(g.limits.y_lo, g.limits.y_hi, g.plot.height, false);
+  return g;
+}
+
+}  // namespace agtrack::plot_detail
