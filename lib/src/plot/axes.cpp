@@ -31,6 +31,16 @@ bool finiteSample(const Series& s, std::size_t i) {
   return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (s.z.empty() || std::isfinite(s.z[i]));
 }
 
+// Only samples that are drawn count: (NaN, 1) must not stretch the y axis to include 1.
+void mergeDrawnSamples(const Series& s, std::pair<double, double>& xr,
+                       std::pair<double, double>& yr) {
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (!finiteSample(s, i)) continue;
+    if (s.kind != Series::Kind::kHLine) merge(xr, {s.x[i], s.x[i]});
+    if (s.kind != Series::Kind::kVLines) merge(yr, {s.y[i], s.y[i]});
+  }
+}
+
 }  // namespace
 
 void Axes::setXLabel(const std::string& label, const std::string& unit) {
@@ -124,10 +134,7 @@ Limits Axes::limits() const {
       merge(yr, {p.y(), p.y()});
     }
   } else {
-    for (const Series& s : series_) {
-      if (s.kind != Series::Kind::kHLine) merge(xr, dataRange(s.x));
-      if (s.kind != Series::Kind::kVLines) merge(yr, dataRange(s.y));
-    }
+    for (const Series& s : series_) mergeDrawnSamples(s, xr, yr);
   }
   // A 3-D box needs room around it for its tick and axis labels.
   const double padding = view3d_ ? 0.12 : 0.05;

@@ -12,10 +12,9 @@ constexpr int kMaxTicks3d = 6;
 // Automatic z scale: the box is this tall relative to its larger horizontal side.
 constexpr double kAutoZHeight = 0.4;
 
-void extendRange(std::pair<double, double>& range, const std::vector<double>& v) {
-  const auto r = dataRange(v);
-  range.first = std::min(range.first, r.first);
-  range.second = std::max(range.second, r.second);
+void extend(std::pair<double, double>& range, double v) {
+  range.first = std::min(range.first, v);
+  range.second = std::max(range.second, v);
 }
 
 }  // namespace
@@ -33,9 +32,14 @@ Box3d computeBox(const Axes& axes) {
   ranges.fill(dataRange({}));
   for (const Series& s : axes.series()) {
     if (s.kind != Series::Kind::kLine && s.kind != Series::Kind::kScatter) continue;
-    extendRange(ranges[0], s.x);
-    extendRange(ranges[1], s.y);
-    if (!s.z.empty()) extendRange(ranges[2], s.z);
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      // Only samples that are drawn count, as in the 2-D panels.
+      const bool z_ok = s.z.empty() || std::isfinite(s.z[i]);
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !z_ok) continue;
+      extend(ranges[0], s.x[i]);
+      extend(ranges[1], s.y[i]);
+      if (!s.z.empty()) extend(ranges[2], s.z[i]);
+    }
   }
   if (!(ranges[2].first <= ranges[2].second)) ranges[2] = {0.0, 0.0};
   for (int axis = 0; axis < 3; ++axis) {

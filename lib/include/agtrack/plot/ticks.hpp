@@ -23,8 +23,9 @@ std::pair<double, double> axisRange(double lo, double hi, double padding_fractio
 double niceStep(double lo, double hi, int max_ticks);
 
 /// Multiples of `niceStep(lo, hi, max_ticks)` inside [lo, hi] (ascending; lo and hi may come in
-/// either order). A degenerate range lo == hi yields {lo}. Throws std::invalid_argument for
-/// non-finite bounds or max_ticks < 2.
+/// either order); at least two of them when max_ticks >= 6 (1-2-5 steps are up to 2.5x apart,
+/// so fewer allowed ticks may leave a single one). A degenerate range lo == hi yields {lo}. Throws
+/// std::invalid_argument for non-finite bounds or max_ticks < 2.
 std::vector<double> niceTicks(double lo, double hi, int max_ticks);
 
 /// Label for a tick `value` on an axis whose ticks are `step` apart: as many decimals as the
