@@ -83,39 +83,49 @@ void labelFloorEdge(const BoxView& v, LabelPlacer& placer, int axis, double othe
   placer.place(title, at(mid) + out * (2.0 * kLabelGap + widest + title_half), kLabelFont);
 }
 
-}  // namespace
+// Horizontal coordinates of the back (far from the viewer) and front sides of the box.
+struct Sides {
+  double xb, xf, yb, yf;
+};
 
-void draw3dBox(const Axes& axes, const PanelGeometry& g, cv::Mat& img) {
-  const Box3d b = computeBox(axes);
-  const BoxView v{b, g};
-  const View3d view = axes.view3d().value_or(View3d{});
+Sides sidesFor(const Box3d& b) {
   // The viewer sits towards (cos az, sin az); the back corner is the one farthest from it.
   const double ca = std::cos(b.azimuth), sa = std::sin(b.azimuth);
-  const double xb = ca > 0 ? b.lo[0] : b.hi[0], xf = ca > 0 ? b.hi[0] : b.lo[0];
-  const double yb = sa > 0 ? b.lo[1] : b.hi[1], yf = sa > 0 ? b.hi[1] : b.lo[1];
+  return {ca > 0 ? b.lo[0] : b.hi[0], ca > 0 ? b.hi[0] : b.lo[0], sa > 0 ? b.lo[1] : b.hi[1],
+          sa > 0 ? b.hi[1] : b.lo[1]};
+}
+
+// Floor grid, grids on the two back panes, and the floor outline.
+void drawPanes(const BoxView& v, const Sides& s, cv::Mat& img) {
+  const Box3d& b = v.box;
   const double z0 = b.lo[2], z1 = b.hi[2];
   for (const double x : b.ticks[0]) {
     v.line(img, {x, b.lo[1], z0}, {x, b.hi[1], z0}, kGridColor);
-    v.line(img, {x, yb, z0}, {x, yb, z1}, kGridColor);
+    v.line(img, {x, s.yb, z0}, {x, s.yb, z1}, kGridColor);
   }
   for (const double y : b.ticks[1]) {
     v.line(img, {b.lo[0], y, z0}, {b.hi[0], y, z0}, kGridColor);
-    v.line(img, {xb, y, z0}, {xb, y, z1}, kGridColor);
+    v.line(img, {s.xb, y, z0}, {s.xb, y, z1}, kGridColor);
   }
   for (const double z : b.ticks[2]) {
-    v.line(img, {b.lo[0], yb, z}, {b.hi[0], yb, z}, kGridColor);
-    v.line(img, {xb, b.lo[1], z}, {xb, b.hi[1], z}, kGridColor);
+    v.line(img, {b.lo[0], s.yb, z}, {b.hi[0], s.yb, z}, kGridColor);
+    v.line(img, {s.xb, b.lo[1], z}, {s.xb, b.hi[1], z}, kGridColor);
   }
-  // Floor outline and the back vertical edge frame the box.
   v.line(img, {b.lo[0], b.lo[1], z0}, {b.hi[0], b.lo[1], z0}, kEdgeColor);
   v.line(img, {b.lo[0], b.hi[1], z0}, {b.hi[0], b.hi[1], z0}, kEdgeColor);
   v.line(img, {b.lo[0], b.lo[1], z0}, {b.lo[0], b.hi[1], z0}, kEdgeColor);
   v.line(img, {b.hi[0], b.lo[1], z0}, {b.hi[0], b.hi[1], z0}, kEdgeColor);
-  // The z axis stands on the side corner that is leftmost on screen, labels to its left.
-  const double xs = v.px(xb, yf, z0).x < v.px(xf, yb, z0).x ? xb : xf;
-  const double ys = xs == xb ? yf : yb;
+}
+
+// The z axis stands on the side corner that is leftmost on screen, labels to its left, so it
+// never runs through the middle of the data.
+void drawZAxis(const BoxView& v, const Sides& s, const std::string& title, LabelPlacer& placer,
+               cv::Mat& img) {
+  const Box3d& b = v.box;
+  const double z0 = b.lo[2], z1 = b.hi[2];
+  const double xs = v.px(s.xb, s.yf, z0).x < v.px(s.xf, s.yb, z0).x ? s.xb : s.xf;
+  const double ys = xs == s.xb ? s.yf : s.yb;
   v.line(img, {xs, ys, z0}, {xs, ys, z1}, kEdgeColor);
-  LabelPlacer placer(img);
   int widest = 0;
   for (const double z : b.ticks[2]) {
     const cv::Point2d p = v.px(xs, ys, z);
@@ -125,13 +135,26 @@ void draw3dBox(const Axes& axes, const PanelGeometry& g, cv::Mat& img) {
     widest = std::max(widest, w);
     placer.place(label, p + cv::Point2d(-kTickLength - kLabelGap - w / 2.0, 0), kTickFont);
   }
-  const double title_h = textSize(view.z_label, kLabelFont).height;
-  const cv::Point2d zmid = v.px(xs, ys, 0.5 * (z0 + z1));
-  drawVerticalText(img, view.z_label,
-                   zmid + cv::Point2d(-kTickLength - 2 * kLabelGap - widest - title_h / 2.0, 0),
+  const double title_h = textSize(title, kLabelFont).height;
+  const cv::Point2d mid = v.px(xs, ys, 0.5 * (z0 + z1));
+  drawVerticalText(img, title,
+                   mid + cv::Point2d(-kTickLength - 2 * kLabelGap - widest - title_h / 2.0, 0),
                    kLabelFont, kTextColor);
-  labelFloorEdge(v, placer, 0, yf, view.x_label);
-  labelFloorEdge(v, placer, 1, xf, view.y_label);
+}
+
+}  // namespace
+
+void draw3dBox(const Axes& axes, const PanelGeometry& g, cv::Mat& img) {
+  const Box3d b = computeBox(axes);
+  const BoxView v{b, g};
+  const View3d view = axes.view3d().value_or(View3d{});
+  const Sides s = sidesFor(b);
+  drawPanes(v, s, img);
+  // z labels first: where labels of two axes meet at a corner, the altitude label is kept.
+  LabelPlacer placer(img);
+  drawZAxis(v, s, view.z_label, placer, img);
+  labelFloorEdge(v, placer, 0, s.yf, view.x_label);
+  labelFloorEdge(v, placer, 1, s.xf, view.y_label);
 }
 
 }  // namespace agtrack::plot_detail

@@ -102,6 +102,31 @@ cv::Rect clampedRect(int x0, int y0, int x1, int y1) {
   return {x0, y0, std::max(kMinPlotSide, x1 - x0), std::max(kMinPlotSide, y1 - y0)};
 }
 
+void chooseTicks(const Axes& axes, const Limits& data_limits, PanelGeometry& g) {
+  g.limits =
+      axes.equalAspect() ? equalAspect(data_limits, g.plot.width, g.plot.height) : data_limits;
+  g.x_ticks = fitTicks(g.limits.x_lo, g.limits.x_hi, g.plot.width, true);
+  g.y_ticks = fitTicks(g.limits.y_lo, g.limits.y_hi, g.plot.height, false);
+}
+
+// Plot rectangle left after reserving room for the labels the current ticks need.
+cv::Rect plotRectFor(const Axes& axes, const PanelGeometry& g, int top) {
+  const int label_h = textSize("Ag", kLabelFont).height;
+  const int tick_h = textSize("0", kTickFont).height;
+  const int left = kPad + (axes.yLabel().empty() ? 0 : label_h + kPad) + widestLabel(g.y_ticks) +
+                   kTickLength + 4;
+  const int offset_row = g.x_ticks.offset_label.empty() ? 0 : tick_h + 4;
+  const int bottom =
+      kTickLength + 4 + tick_h + offset_row + (axes.xLabel().empty() ? 0 : kPad + label_h) + kPad;
+  // Room for the half of the last x label that sticks out past the frame.
+  const int right = kPad + widestLabel(g.x_ticks) / 2;
+  // Half a label above the frame for the top y tick label, plus the y offset note if any.
+  const int offset_band = g.y_ticks.offset_label.empty() ? 0 : tick_h + 4;
+  const cv::Rect& cell = g.cell;
+  return clampedRect(cell.x + left, top + offset_band + tick_h / 2, cell.x + cell.width - right,
+                     cell.y + cell.height - bottom);
+}
+
 }  // namespace
 
 cv::Point2d PanelGeometry::toPixel(double x, double y) const {
@@ -120,33 +145,16 @@ PanelGeometry computeGeometry(const Axes& axes, const cv::Rect& cell) {
     g.limits = equalAspect(data_limits, g.plot.width, g.plot.height);
     return g;
   }
-  const int label_h = textSize("Ag", kLabelFont).height;
-  const int tick_h = textSize("0", kTickFont).height;
   // Ticks depend on the plot size and the margins on the tick labels: iterate to a fixed point
   // (labels change little, so two or three passes settle).
   g.plot = clampedRect(cell.x + 80, top, cell.x + cell.width - kPad, cell.y + cell.height - 60);
   for (int pass = 0; pass < 3; ++pass) {
-    g.limits =
-        axes.equalAspect() ? equalAspect(data_limits, g.plot.width, g.plot.height) : data_limits;
-    g.x_ticks = fitTicks(g.limits.x_lo, g.limits.x_hi, g.plot.width, true);
-    g.y_ticks = fitTicks(g.limits.y_lo, g.limits.y_hi, g.plot.height, false);
-    const int left = kPad + (axes.yLabel().empty() ? 0 : label_h + kPad) + widestLabel(g.y_ticks) +
-                     kTickLength + 4;
-    const int offset_row = g.x_ticks.offset_label.empty() ? 0 : tick_h + 4;
-    const int bottom =
-        kTickLength + 4 + tick_h + offset_row + (axes.xLabel().empty() ? 0 : kPad + label_h) + kPad;
-    // Room for the half of the last x label that sticks out past the frame.
-    const int right = kPad + widestLabel(g.x_ticks) / 2;
-    const int offset_band = g.y_ticks.offset_label.empty() ? 0 : tick_h + 4;
-    const cv::Rect plot = clampedRect(cell.x + left, top + offset_band + tick_h / 2,
-                                      cell.x + cell.width - right, cell.y + cell.height - bottom);
-    if (plot == g.plot) break;
+    chooseTicks(axes, data_limits, g);
+    const cv::Rect plot = plotRectFor(axes, g, top);
+    if (plot == g.plot) return g;
     g.plot = plot;
   }
-  g.limits =
-      axes.equalAspect() ? equalAspect(data_limits, g.plot.width, g.plot.height) : data_limits;
-  g.x_ticks = fitTicks(g.limits.x_lo, g.limits.x_hi, g.plot.width, true);
-  g.y_ticks = fitTicks(g.limits.y_lo, g.limits.y_hi, g.plot.height, false);
+  chooseTicks(axes, data_limits, g);
   return g;
 }
 
