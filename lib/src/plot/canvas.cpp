@@ -14,6 +14,7 @@ constexpr double kShiftScale = 1 << kShift;
 constexpr double kDashOn = 9.0, kDashOff = 6.0;
 // Segments are clipped to the image grown by this margin, keeping thick line ends intact.
 constexpr double kClipMargin = 8.0;
+constexpr double kMinStepPx = 0.5;
 
 cv::Point fixedPoint(cv::Point2d p) {
   return {static_cast<int>(std::lround(p.x * kShiftScale)),
@@ -52,6 +53,72 @@ void drawSegment(cv::Mat& img, cv::Point2d a, cv::Point2d b, const cv::Scalar& c
     return;
   }
   cv::line(img, fixedPoint(a), fixedPoint(b), color, thickness, cv::LINE_AA, kShift);
+}
+
+struct Dash {
+  double on, off;
+  double period() const { return on + off; }
+};
+
+// Dashes along the (already clipped) segment a-b, starting `phase` px into the pattern.
+void drawDashes(cv::Mat& img, cv::Point2d a, cv::Point2d b, double phase, const Dash& dash,
+                const cv::Scalar& color, int thickness) {
+  const double length = std::hypot(b.x - a.x, b.y - a.y);
+  double s = 0.0;
+  while (s < length) {
+    const bool drawing = phase < dash.on;
+    const double run = std::min(length - s, drawing ? dash.on - phase : dash.period() - phase);
+    if (drawing) {
+      drawSegment(img, a + (b - a) * (s / length), a + (b - a) * ((s + run) / length), color,
+                  thickness);
+    }
+    s += run;
+    phase = std::fmod(phase + run, dash.period());
+  }
+}
+
+bool xMonotone(const std::vector<cv::Point2d>& points) {
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (points[i].x < points[i - 1].x) return false;
+  }
+  return true;
+}
+
+// M4 aggregation of a time series denser than the pixel grid: per pixel column only the first,
+// lowest, highest and last sample, in their original order. The drawn envelope is unchanged
+// (every column still spans the same rows) but a 1e6-sample log costs ~4 segments per column.
+std::vector<cv::Point2d> aggregateColumns(const std::vector<cv::Point2d>& points) {
+  std::vector<cv::Point2d> out;
+  std::size_t begin = 0;
+  while (begin < points.size()) {
+    const double column = std::floor(points[begin].x);
+    std::size_t end = begin, lo = begin, hi = begin;
+    for (; end < points.size() && std::floor(points[end].x) == column; ++end) {
+      if (points[end].y < points[lo].y) lo = end;
+      if (points[end].y > points[hi].y) hi = end;
+    }
+    std::size_t picks[4] = {begin, std::min(lo, hi), std::max(lo, hi), end - 1};
+    for (int k = 0; k < 4; ++k) {
+      if (k == 0 || picks[k] != picks[k - 1]) out.push_back(points[picks[k]]);
+    }
+    begin = end;
+  }
+  return out;
+}
+
+// Drops samples closer than kMinStepPx to the last kept one: dense logs (1e5+ samples over a
+// few hundred pixels) would otherwise cost one anti-aliased segment each, for no visible change.
+std::vector<cv::Point2d> decimate(const std::vector<cv::Point2d>& raw, int width_px) {
+  if (raw.size() < 3) return raw;
+  const bool dense = raw.size() > 8 * static_cast<std::size_t>(width_px) && xMonotone(raw);
+  const std::vector<cv::Point2d> points = dense ? aggregateColumns(raw) : raw;
+  std::vector<cv::Point2d> kept = {points.front()};
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    const cv::Point2d d = points[i] - kept.back();
+    if (d.x * d.x + d.y * d.y >= kMinStepPx * kMinStepPx) kept.push_back(points[i]);
+  }
+  kept.push_back(points.back());
+  return kept;
 }
 
 }  // namespace
@@ -98,32 +165,28 @@ void drawVerticalText(cv::Mat& img, const std::string& text, cv::Point2d center,
 
 void drawPolyline(cv::Mat& img, const std::vector<cv::Point2d>& points, const Color& color,
                   double width, bool dashed) {
+  const std::vector<cv::Point2d> pts = decimate(points, img.cols);
   const int thickness = std::max(1, static_cast<int>(std::lround(width)));
   const cv::Scalar c = bgr(color);
-  const double on = kDashOn * std::max(1.0, width / 2.0),
-               off = kDashOff * std::max(1.0, width / 2.0);
+  const double scale = std::max(1.0, width / 2.0);
+  const Dash dash{kDashOn * scale, kDashOff * scale};
   double phase = 0.0;  // distance walked into the current on+off period
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    const cv::Point2d a = points[i - 1], b = points[i];
-    const double length = std::hypot(b.x - a.x, b.y - a.y);
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const cv::Point2d a = pts[i - 1], b = pts[i];
     if (!dashed) {
       drawSegment(img, a, b, c, thickness);
       continue;
     }
-    if (!(length < 1e5)) {  // off-screen giant segment: draw solid, the clip keeps it cheap
-      drawSegment(img, a, b, c, thickness);
-      continue;
+    // Dash only the visible part, but keep the phase of the whole segment so the pattern
+    // stays continuous however far outside the image the segment starts.
+    cv::Point2d va = a, vb = b;
+    if (clipSegment(va, vb, -kClipMargin, -kClipMargin, img.cols + kClipMargin,
+                    img.rows + kClipMargin)) {
+      const double start_phase =
+          std::fmod(phase + std::hypot(va.x - a.x, va.y - a.y), dash.period());
+      drawDashes(img, va, vb, start_phase, dash, c, thickness);
     }
-    double s = 0.0;
-    while (s < length) {
-      const bool drawing = phase < on;
-      const double run = std::min(length - s, drawing ? on - phase : on + off - phase);
-      if (drawing)
-        drawSegment(img, a + (b - a) * (s / length), a + (b - a) * ((s + run) / length), c,
-                    thickness);
-      s += run;
-      phase = std::fmod(phase + run, on + off);
-    }
+    phase = std::fmod(phase + std::hypot(b.x - a.x, b.y - a.y), dash.period());
   }
 }
 

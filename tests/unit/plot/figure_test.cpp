@@ -141,6 +141,32 @@ TEST(PlotFigure, BreaksLineAtNonFiniteSamples) {
   EXPECT_EQ(cv::countNonZero(mask.col(column(5.0))), 0) << "line drawn across the NaN gap";
 }
 
+TEST(PlotFigure, DenseSeriesKeepsItsFullEnvelopeInEveryColumn) {
+  // 100k samples alternating between -1 and 1: each pixel column must still span the band.
+  const int n = 100000;
+  std::vector<double> x = linspace(0, 1, n), y(n);
+  for (int i = 0; i < n; ++i) y[i] = i % 2 == 0 ? -1.0 : 1.0;
+  Figure figure(1, 1, 600, 400);
+  figure.axes().addLine(x, y, {kProbe, 1.0, false});
+  figure.axes().setYLimits(-2, 2);
+  figure.axes().setXLimits(0, 1);
+  const cv::Mat img = saveAndLoad(figure, freshDir() / "dense.png");
+  const PanelLayout l = figure.layout(0, 0);
+  const cv::Mat mask = plot_test::colorMask(img, kProbe);
+  auto row = [&](double data_y) {
+    return l.top +
+           static_cast<int>((l.limits.y_hi - data_y) / (l.limits.y_hi - l.limits.y_lo) * l.height);
+  };
+  int missing = 0;
+  for (int c = l.left + 2; c < l.left + l.width - 2; ++c) {
+    const cv::Mat column = mask.col(c);
+    const bool top = cv::countNonZero(column.rowRange(row(1.0) - 2, row(1.0) + 3)) > 0;
+    const bool bottom = cv::countNonZero(column.rowRange(row(-1.0) - 2, row(-1.0) + 3)) > 0;
+    missing += top && bottom ? 0 : 1;
+  }
+  EXPECT_EQ(missing, 0);
+}
+
 TEST(PlotFigure, SavePngIntoMissingDirectoryThrowsNamingPathAndLeavesNoFile) {
   Figure figure;
   figure.axes().addLine({0, 1}, {0, 1});
