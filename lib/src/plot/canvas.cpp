@@ -84,16 +84,17 @@ bool xMonotone(const std::vector<cv::Point2d>& points) {
   return true;
 }
 
-// M4 aggregation of a time series denser than the pixel grid: per pixel column only the first,
+// M4 aggregation of a time series denser than the pixel grid: per pixel column (centred on
+// integer x, as OpenCV rasterises) only the first,
 // lowest, highest and last sample, in their original order. The drawn envelope is unchanged
 // (every column still spans the same rows) but a 1e6-sample log costs ~4 segments per column.
 std::vector<cv::Point2d> aggregateColumns(const std::vector<cv::Point2d>& points) {
   std::vector<cv::Point2d> out;
   std::size_t begin = 0;
   while (begin < points.size()) {
-    const double column = std::floor(points[begin].x);
+    const double column = std::floor(points[begin].x + 0.5);
     std::size_t end = begin, lo = begin, hi = begin;
-    for (; end < points.size() && std::floor(points[end].x) == column; ++end) {
+    for (; end < points.size() && std::floor(points[end].x + 0.5) == column; ++end) {
       if (points[end].y < points[lo].y) lo = end;
       if (points[end].y > points[hi].y) hi = end;
     }

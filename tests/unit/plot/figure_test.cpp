@@ -142,10 +142,11 @@ TEST(PlotFigure, BreaksLineAtNonFiniteSamples) {
 }
 
 TEST(PlotFigure, DenseSeriesKeepsItsFullEnvelopeInEveryColumn) {
-  // 100k samples alternating between -1 and 1: each pixel column must still span the band.
+  // 100k samples, zero but for isolated spikes to +1 and -1 every ~90 samples (several per
+  // pixel column): every column must still reach both spikes, not just its end points.
   const int n = 100000;
-  std::vector<double> x = linspace(0, 1, n), y(n);
-  for (int i = 0; i < n; ++i) y[i] = i % 2 == 0 ? -1.0 : 1.0;
+  std::vector<double> x = linspace(0, 1, n), y(n, 0.0);
+  for (int i = 0; i < n; ++i) y[i] = i % 97 == 50 ? 1.0 : (i % 89 == 10 ? -1.0 : 0.0);
   Figure figure(1, 1, 600, 400);
   figure.axes().addLine(x, y, {kProbe, 1.0, false});
   figure.axes().setYLimits(-2, 2);
