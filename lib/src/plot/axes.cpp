@@ -136,8 +136,8 @@ Limits Axes::limits() const {
   } else {
     for (const Series& s : series_) mergeDrawnSamples(s, xr, yr);
   }
-  // A 3-D box needs room around it for its tick and axis labels.
-  const double padding = view3d_ ? 0.12 : 0.05;
+  // A 3-D box ends on ticks already; its labels get room from the panel layout.
+  const double padding = view3d_ ? 0.01 : 0.05;
   const auto [x_lo, x_hi] = x_limits_.value_or(axisRange(xr.first, xr.second, padding));
   const auto [y_lo, y_hi] = y_limits_.value_or(axisRange(yr.first, yr.second, padding));
   return {x_lo, x_hi, y_lo, y_hi};

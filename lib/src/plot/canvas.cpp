@@ -85,9 +85,9 @@ bool xMonotone(const std::vector<cv::Point2d>& points) {
 }
 
 // M4 aggregation of a time series denser than the pixel grid: per pixel column (centred on
-// integer x, as OpenCV rasterises) only the first,
-// lowest, highest and last sample, in their original order. The drawn envelope is unchanged
-// (every column still spans the same rows) but a 1e6-sample log costs ~4 segments per column.
+// integer x, as OpenCV rasterises) only the first, lowest, highest and last sample, in their
+// original order. The drawn envelope is unchanged (every column still spans the same rows) but
+// a 1e6-sample log costs ~4 segments per column.
 std::vector<cv::Point2d> aggregateColumns(const std::vector<cv::Point2d>& points) {
   std::vector<cv::Point2d> out;
   std::size_t begin = 0;

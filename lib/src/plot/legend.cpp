@@ -45,6 +45,15 @@ std::vector<cv::Point2d> occupiedPixels(const Axes& axes, const PanelGeometry& g
   return out;
 }
 
+std::size_t finiteSamples(const Series& s) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    const bool z_ok = s.z.empty() || std::isfinite(s.z[i]);
+    n += std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && z_ok ? 1 : 0;
+  }
+  return n;
+}
+
 cv::Rect cornerRect(LegendPosition where, cv::Size box, cv::Size plot) {
   const bool right = where == LegendPosition::kTopRight || where == LegendPosition::kBottomRight;
   const bool bottom = where == LegendPosition::kBottomLeft || where == LegendPosition::kBottomRight;
@@ -101,6 +110,9 @@ void drawLegend(const Axes& axes, const PanelGeometry& g, cv::Mat& plot, bool av
     const double x0 = r.x + kPad;
     if (s.kind == Series::Kind::kScatter) {
       drawMarker(plot, {x0 + kSampleWidth / 2.0, cy}, s.marker, s.color);
+    } else if (s.kind == Series::Kind::kLine && finiteSamples(s) == 1) {
+      // Matches how the lone sample is drawn in the plot.
+      drawMarker(plot, {x0 + kSampleWidth / 2.0, cy}, loneSampleMarker(s), s.color);
     } else {
       drawPolyline(plot, {{x0, cy}, {x0 + kSampleWidth, cy}}, s.color, s.width, s.dashed);
     }

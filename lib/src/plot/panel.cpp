@@ -55,8 +55,7 @@ void drawSeries(const Axes& axes, const Series& s, const PanelGeometry& g, cv::M
       forEachRun(axes, s, g, [&](const std::vector<cv::Point2d>& run) {
         if (run.size() == 1) {
           // A lone sample has no segment to draw; a marker keeps it visible.
-          drawMarker(plot, run[0], MarkerStyle{s.color, 3.0 * s.width + 3.0, MarkerShape::kCircle},
-                     s.color);
+          drawMarker(plot, run[0], loneSampleMarker(s), s.color);
         } else {
           drawPolyline(plot, run, s.color, s.width, s.dashed);
         }

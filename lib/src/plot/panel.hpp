@@ -33,6 +33,11 @@ struct PanelGeometry {
   cv::Point2d toPixel(double x, double y) const;
 };
 
+/// Marker for a line stretch with a single finite sample, which has no segment to draw.
+inline MarkerStyle loneSampleMarker(const Series& s) {
+  return MarkerStyle{s.color, 3.0 * s.width + 3.0, MarkerShape::kCircle};
+}
+
 PanelGeometry computeGeometry(const Axes& axes, const cv::Rect& cell);
 
 void renderPanel(const Axes& axes, const PanelGeometry& geometry, cv::Mat& img);

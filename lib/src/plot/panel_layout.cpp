@@ -140,8 +140,12 @@ PanelGeometry computeGeometry(const Axes& axes, const cv::Rect& cell) {
   const Limits data_limits = axes.limits();
   const int top = cell.y + titleBand(axes);
   if (axes.view3d()) {
-    g.plot =
-        clampedRect(cell.x + kPad, top, cell.x + cell.width - kPad, cell.y + cell.height - kPad);
+    // The box's tick and axis labels hang outside its outline: reserve room on every side
+    // that a floor edge or the z axis can face.
+    const int label_room = 2 * kPad + textSize("-0.00", kTickFont).width +
+                           textSize("Ag", kLabelFont).height + kTickLength;
+    g.plot = clampedRect(cell.x + label_room, top, cell.x + cell.width - label_room,
+                         cell.y + cell.height - label_room);
     g.limits = equalAspect(data_limits, g.plot.width, g.plot.height);
     return g;
   }

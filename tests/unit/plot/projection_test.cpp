@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "agtrack/plot/figure.hpp"
@@ -75,6 +76,23 @@ TEST(PlotProjection, ThreeDPanelDrawsBothPathsInsideThePanel) {
   const double uav_row = cv::moments(uav_mask, true).m01 / cv::moments(uav_mask, true).m00;
   const double ugv_row = cv::moments(ugv_mask, true).m01 / cv::moments(ugv_mask, true).m00;
   EXPECT_LT(uav_row, ugv_row - 20.0);
+}
+
+TEST(PlotProjection, ThreeDPanelsWithDegenerateDataStillDrawTheirBox) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  Figure figure(1, 3, 1200, 400);
+  for (int c = 0; c < 3; ++c) figure.axes(0, c).set3dView(View3d{});
+  figure.axes(0, 0).addLine3d({}, {}, {}, {}, "empty");
+  figure.axes(0, 1).addLine3d({0, 1, 2}, {0, 1, 0}, {5, 5, 5}, {}, "constant altitude");
+  figure.axes(0, 2).addLine3d({0, kNaN, 2}, {0, 1, kNaN}, {1, 2, 3}, {}, "NaN");
+  const auto path = plot_test::freshDir() / "degenerate3d.png";
+  ASSERT_NO_THROW(figure.savePng(path.string()));
+  const cv::Mat img = cv::imread(path.string());
+  ASSERT_EQ(img.size(), cv::Size(1200, 400));
+  for (int c = 0; c < 3; ++c) {
+    // Each third holds a box: grid, edges and labels put real ink on the page.
+    EXPECT_GT(plot_test::nonWhiteFraction(img(cv::Rect(c * 400, 0, 400, 400))), 0.01) << c;
+  }
 }
 
 }  // namespace
