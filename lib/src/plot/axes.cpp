@@ -41,6 +41,13 @@ void mergeDrawnSamples(const Series& s, std::pair<double, double>& xr,
   }
 }
 
+void checkSize(double px, const char* what, const char* name) {
+  if (!(px > 0.0 && px <= 100.0)) {
+    throw std::invalid_argument(std::string("Axes::") + what + ": " + name +
+                                " must be in (0, 100] px, got " + std::to_string(px));
+  }
+}
+
 }  // namespace
 
 void Axes::setXLabel(const std::string& label, const std::string& unit) {
@@ -76,6 +83,7 @@ void Axes::addXy(Series::Kind kind, const std::vector<double>& x, const std::vec
 
 void Axes::addLine(const std::vector<double>& x, const std::vector<double>& y, LineStyle style,
                    std::string label) {
+  checkSize(style.width, "addLine", "width");
   addXy(Series::Kind::kLine, x, y, nullptr, nextColor(style.color), std::move(label), "addLine");
   series_.back().width = style.width;
   series_.back().dashed = style.dashed;
@@ -83,12 +91,14 @@ void Axes::addLine(const std::vector<double>& x, const std::vector<double>& y, L
 
 void Axes::addScatter(const std::vector<double>& x, const std::vector<double>& y, MarkerStyle style,
                       std::string label) {
+  checkSize(style.size, "addScatter", "marker size");
   addXy(Series::Kind::kScatter, x, y, nullptr, nextColor(style.color), std::move(label),
         "addScatter");
   series_.back().marker = style;
 }
 
 void Axes::addHLine(double y, LineStyle style, std::string label) {
+  checkSize(style.width, "addHLine", "width");
   addXy(Series::Kind::kHLine, {0.0}, {y}, nullptr, nextColor(style.color), std::move(label),
         "addHLine");
   series_.back().width = style.width;
@@ -96,6 +106,7 @@ void Axes::addHLine(double y, LineStyle style, std::string label) {
 }
 
 void Axes::addVLines(const std::vector<double>& xs, LineStyle style, std::string label) {
+  checkSize(style.width, "addVLines", "width");
   addXy(Series::Kind::kVLines, xs, std::vector<double>(xs.size(), 0.0), nullptr,
         nextColor(style.color), std::move(label), "addVLines");
   series_.back().width = style.width;
@@ -106,6 +117,7 @@ void Axes::set3dView(const View3d& view) { view3d_ = view; }
 
 void Axes::addLine3d(const std::vector<double>& x, const std::vector<double>& y,
                      const std::vector<double>& z, LineStyle style, std::string label) {
+  checkSize(style.width, "addLine3d", "width");
   addXy(Series::Kind::kLine, x, y, &z, nextColor(style.color), std::move(label), "addLine3d");
   series_.back().width = style.width;
   series_.back().dashed = style.dashed;
@@ -113,6 +125,7 @@ void Axes::addLine3d(const std::vector<double>& x, const std::vector<double>& y,
 
 void Axes::addScatter3d(const std::vector<double>& x, const std::vector<double>& y,
                         const std::vector<double>& z, MarkerStyle style, std::string label) {
+  checkSize(style.size, "addScatter3d", "marker size");
   addXy(Series::Kind::kScatter, x, y, &z, nextColor(style.color), std::move(label), "addScatter3d");
   series_.back().marker = style;
 }

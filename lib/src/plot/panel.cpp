@@ -32,6 +32,8 @@ void drawGrid(const PanelGeometry& g, cv::Mat& plot) {
 
 void drawSeries(const Axes& axes, const Series& s, const PanelGeometry& g, cv::Mat& plot) {
   const double w = plot.cols, h = plot.rows;
+  const bool reference = s.kind == Series::Kind::kHLine || s.kind == Series::Kind::kVLines;
+  if (reference && axes.view3d()) return;  // a screen-space line means nothing in a 3-D box
   switch (s.kind) {
     case Series::Kind::kHLine:
       if (std::isfinite(s.y[0])) {

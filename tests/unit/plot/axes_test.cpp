@@ -30,6 +30,14 @@ TEST(PlotAxes, AddLineThrowsOnMismatchedLengthsNamingBoth) {
   EXPECT_THROW(axes.addLine3d({1, 2}, {1, 2}, {1}), std::invalid_argument);
 }
 
+TEST(PlotAxes, RejectsNonPositiveOrNaNWidthsAndSizes) {
+  Axes axes;
+  EXPECT_THROW(axes.addLine({0, 1}, {0, 1}, {std::nullopt, 0.0, false}), std::invalid_argument);
+  EXPECT_THROW(axes.addHLine(1.0, {std::nullopt, kNaN, false}), std::invalid_argument);
+  EXPECT_THROW(axes.addScatter({0}, {0}, {std::nullopt, -3.0}), std::invalid_argument);
+  EXPECT_NO_THROW(axes.addLine({0, 1}, {0, 1}, {std::nullopt, 0.5, true}));
+}
+
 TEST(PlotAxes, SetLimitsRejectsEmptyReversedAndNonFiniteRanges) {
   Axes axes;
   EXPECT_THROW(axes.setXLimits(1, 1), std::invalid_argument);

@@ -40,7 +40,7 @@ struct Series {
   std::string label;
 };
 
-/// Axis limits of a panel, as chosen before any equal-aspect widening.
+/// Axis limits of a panel in data units.
 struct Limits {
   double x_lo = 0.0, x_hi = 1.0, y_lo = 0.0, y_hi = 1.0;
 };
@@ -54,12 +54,13 @@ class Axes {
 
   /// Polyline through (x[i], y[i]). Non-finite samples are skipped and break the line; a line
   /// with a single finite sample is drawn as a marker. Throws std::invalid_argument when the
-  /// lengths differ.
+  /// lengths differ or the width is not in (0, 100] px.
   void addLine(const std::vector<double>& x, const std::vector<double>& y, LineStyle style = {},
                std::string label = "");
   void addScatter(const std::vector<double>& x, const std::vector<double>& y,
                   MarkerStyle style = {}, std::string label = "");
-  /// Horizontal line across the panel, e.g. an actuator bound or a reference value.
+  /// Horizontal line across the panel, e.g. an actuator bound or a reference value. Reference
+  /// lines (addHLine, addVLines) belong to 2-D panels and are not drawn in a 3-D view.
   void addHLine(double y, LineStyle style = {}, std::string label = "");
   /// Vertical lines at each of `xs`, e.g. events on a time axis; one legend entry.
   void addVLines(const std::vector<double>& xs, LineStyle style = {}, std::string label = "");
