@@ -6,9 +6,12 @@
 
 #include "agtrack/plot/ticks.hpp"
 #include "box3d.hpp"
+#include "sample.hpp"
 
 namespace agtrack {
 namespace {
+
+using plot_detail::finiteSample;
 
 std::string withUnit(const std::string& label, const std::string& unit) {
   return unit.empty() ? label : label + " [" + unit + "]";
@@ -25,10 +28,6 @@ std::pair<double, double> checkedLimits(double lo, double hi, const char* what) 
 void merge(std::pair<double, double>& into, const std::pair<double, double>& r) {
   into.first = std::min(into.first, r.first);
   into.second = std::max(into.second, r.second);
-}
-
-bool finiteSample(const Series& s, std::size_t i) {
-  return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (s.z.empty() || std::isfinite(s.z[i]));
 }
 
 // Only samples that are drawn count: (NaN, 1) must not stretch the y axis to include 1.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "agtrack/plot/ticks.hpp"
+#include "sample.hpp"
 
 namespace agtrack::plot_detail {
 namespace {
@@ -34,8 +35,7 @@ Box3d computeBox(const Axes& axes) {
     if (s.kind != Series::Kind::kLine && s.kind != Series::Kind::kScatter) continue;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       // Only samples that are drawn count, as in the 2-D panels.
-      const bool z_ok = s.z.empty() || std::isfinite(s.z[i]);
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !z_ok) continue;
+      if (!finiteSample(s, i)) continue;
       extend(ranges[0], s.x[i]);
       extend(ranges[1], s.y[i]);
       if (!s.z.empty()) extend(ranges[2], s.z[i]);

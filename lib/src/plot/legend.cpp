@@ -8,6 +8,7 @@
 
 #include "canvas.hpp"
 #include "panel.hpp"
+#include "sample.hpp"
 
 namespace agtrack::plot_detail {
 namespace {
@@ -48,8 +49,7 @@ std::vector<cv::Point2d> occupiedPixels(const Axes& axes, const PanelGeometry& g
 std::size_t finiteSamples(const Series& s) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
-    const bool z_ok = s.z.empty() || std::isfinite(s.z[i]);
-    n += std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && z_ok ? 1 : 0;
+    n += finiteSample(s, i) ? 1 : 0;
   }
   return n;
 }

@@ -7,6 +7,7 @@
 
 #include "box3d.hpp"
 #include "canvas.hpp"
+#include "sample.hpp"
 
 namespace agtrack::plot_detail {
 namespace {
@@ -14,10 +15,6 @@ namespace {
 constexpr Color kGridColor{228, 228, 228};
 constexpr Color kFrameColor{40, 40, 40};
 constexpr Color kNoteColor{110, 110, 110};
-
-bool finiteAt(const Series& s, std::size_t i) {
-  return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (s.z.empty() || std::isfinite(s.z[i]));
-}
 
 void drawGrid(const PanelGeometry& g, cv::Mat& plot) {
   for (const double x : g.x_ticks.values) {
@@ -136,7 +133,7 @@ void forEachRun(const Axes& axes, const Series& s, const PanelGeometry& g,
   if (axes.view3d()) box = computeBox(axes);
   std::vector<cv::Point2d> points;
   for (std::size_t i = 0; i <= s.x.size(); ++i) {
-    if (i == s.x.size() || !finiteAt(s, i)) {
+    if (i == s.x.size() || !finiteSample(s, i)) {
       if (!points.empty()) run(points);
       points.clear();
       continue;
