@@ -195,6 +195,21 @@ TEST(PlotFigure, SavePngReplacesExistingFile) {
   EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
 }
 
+TEST(PlotFigure, RenderRgbMatchesTheSavedPngPixelForPixel) {
+  Figure figure(1, 2, 500, 300);
+  figure.axes(0, 0).addLine({0, 1, 2}, {1, 0, 1}, {kProbe, 2.0, false}, "v");
+  figure.axes(0, 1).addScatter({0, 1}, {0, 1}, {}, "points");
+  const std::vector<unsigned char> rgb = figure.renderRgb();
+  ASSERT_EQ(rgb.size(), 500u * 300u * 3u);
+  const cv::Mat png = saveAndLoad(figure, freshDir() / "rgb.png");
+  cv::Mat png_rgb;
+  cv::cvtColor(png, png_rgb, cv::COLOR_BGR2RGB);
+  const cv::Mat rendered(300, 500, CV_8UC3, const_cast<unsigned char*>(rgb.data()));
+  EXPECT_EQ(cv::norm(rendered, png_rgb, cv::NORM_INF), 0.0);
+  // RGB order: the probe's red channel is the first byte of its pixels.
+  EXPECT_GT(countColor(rendered, Color{kProbe.b, kProbe.g, kProbe.r}), 50);
+}
+
 TEST(PlotFigure, RejectsBadGridAndOutOfRangePanels) {
   EXPECT_THROW(Figure(0, 1), std::invalid_argument);
   EXPECT_THROW(Figure(1, 1, 50, 50), std::invalid_argument);
