@@ -130,6 +130,11 @@ cv::Size textSize(const std::string& text, const Font& font) {
   return {size.width, size.height + baseline};
 }
 
+int digitHeight(const Font& font) {
+  int baseline = 0;
+  return cv::getTextSize("0", kFontFace, font.scale, font.thickness, &baseline).height;
+}
+
 void drawText(cv::Mat& img, const std::string& text, cv::Point2d anchor, const Font& font,
               const Color& color, HAlign h, VAlign v) {
   int baseline = 0;

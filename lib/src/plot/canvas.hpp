@@ -30,6 +30,9 @@ inline cv::Scalar bgr(const Color& c) { return cv::Scalar(c.b, c.g, c.r); }
 /// Width and height (ascent + descent) of `text`.
 cv::Size textSize(const std::string& text, const Font& font);
 
+/// Height of a digit (no descent): how much vertical room a numeric tick label really inks.
+int digitHeight(const Font& font);
+
 /// Draws `text` so that the point `anchor` sits at the given side/centre of its box.
 void drawText(cv::Mat& img, const std::string& text, cv::Point2d anchor, const Font& font,
               const Color& color, HAlign h, VAlign v);

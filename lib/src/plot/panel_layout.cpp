@@ -67,17 +67,32 @@ int widestLabel(const AxisTicks& t) {
   return w;
 }
 
-// Fewer ticks until neighbouring labels keep a gap (width along x, height along y).
+bool labelsFit(const AxisTicks& t, double lo, double hi, int length_px, bool horizontal) {
+  if (t.values.size() < 2) return true;
+  const double spacing_px = t.step / (hi - lo) * length_px;
+  // Side by side labels need a word gap; stacked ones only a little air.
+  const int needed = horizontal ? widestLabel(t) + 2 * kPad : digitHeight(kTickFont) + 4;
+  return spacing_px >= needed;
+}
+
+// About one tick per 110 px along x and 60 px along y, fewer where labels would collide; more
+// where the density rule would leave a single tick (short axes with 1-2-5 steps).
 AxisTicks fitTicks(double lo, double hi, int length_px, bool horizontal) {
   const int per_tick = horizontal ? 110 : 60;
-  int max_ticks = std::clamp(length_px / per_tick + 1, kMinTicks + 1, kMaxTicks);
-  for (;; --max_ticks) {
+  const int wanted = std::clamp(length_px / per_tick + 1, kMinTicks + 1, kMaxTicks);
+  AxisTicks best = labelTicks(lo, hi, kMinTicks);
+  for (int max_ticks = wanted; max_ticks >= kMinTicks; --max_ticks) {
     AxisTicks t = labelTicks(lo, hi, max_ticks);
-    if (max_ticks <= kMinTicks || t.step <= 0.0) return t;
-    const double spacing_px = t.step / (hi - lo) * length_px;
-    const int extent = horizontal ? widestLabel(t) : textSize("0", kTickFont).height;
-    if (spacing_px >= extent + 2 * kPad) return t;
+    if (labelsFit(t, lo, hi, length_px, horizontal)) {
+      best = std::move(t);
+      break;
+    }
   }
+  for (int max_ticks = wanted + 1; best.values.size() < 2 && max_ticks <= kMaxTicks; ++max_ticks) {
+    AxisTicks t = labelTicks(lo, hi, max_ticks);
+    if (t.values.size() >= 2 && labelsFit(t, lo, hi, length_px, horizontal)) best = std::move(t);
+  }
+  return best;
 }
 
 Limits equalAspect(Limits l, int width, int height) {

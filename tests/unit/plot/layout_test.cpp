@@ -57,6 +57,18 @@ TEST(PlotLayout, TickLabelsNeitherOverlapNorLeaveTheCell) {
   }
 }
 
+TEST(PlotLayout, ShortAxesStillGetAtLeastTwoTicks) {
+  Axes axes;
+  axes.setXLabel("time", "s");
+  axes.setYLabel("w", "rad/s");
+  axes.addLine({0, 30}, {-0.8, 0.8});  // with 1-2-5 steps and 3 ticks only "0" would fit
+  for (const int height : {130, 160, 200}) {
+    const auto g = computeGeometry(axes, cv::Rect(0, 0, 400, height));
+    EXPECT_GE(g.y_ticks.values.size(), 2u) << "cell height " << height;
+    EXPECT_GE(g.x_ticks.values.size(), 2u) << "cell height " << height;
+  }
+}
+
 TEST(PlotLayout, AutoLegendGoesToTheCornerWithoutData) {
   Figure figure(1, 1, 800, 500);
   Axes& axes = figure.axes();
