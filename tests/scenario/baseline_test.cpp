@@ -7,8 +7,16 @@
 namespace agtrack {
 namespace {
 
+Config baselineWithoutDisturbance() {
+  Config c = Config::embeddedDefault();
+  c.set("controller.type=kanayama");
+  c.set("disturbance.enabled=false");
+  c.set("observer.enabled=false");
+  return c;
+}
+
 TEST(BaselineScenario, KanayamaTracksTheDefaultCircle) {
-  const Config c = Config::embeddedDefault();
+  const Config c = baselineWithoutDisturbance();
   const RunOutcome run = runScenario(c);
   const double ss = run.metrics.get("rms_position_error_m_ss");
   std::printf("kanayama, default circle: rms position error %.4f mm overall, %.4f mm steady\n",
@@ -19,7 +27,7 @@ TEST(BaselineScenario, KanayamaTracksTheDefaultCircle) {
 
 TEST(BaselineScenario, KanayamaTracksTheOtherGenerators) {
   for (const char* type : {"lemniscate", "line", "s_curve"}) {
-    Config c = Config::embeddedDefault();
+    Config c = baselineWithoutDisturbance();
     c.set(std::string("reference.type=") + type);
     c.set("reference.v=0.3");
     const RunOutcome run = runScenario(c);

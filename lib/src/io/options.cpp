@@ -31,6 +31,7 @@ const std::vector<std::pair<std::string, std::string>>& sections() {
       {"reference", "The target trajectory (ground projection of the UAV, paper eq. 2)"},
       {"controller", "Which tracking controller runs"},
       {"kanayama", "Kanayama tracking law (baseline controller)"},
+      {"mpc", "Model predictive controller with relaxing factor (paper eqs. 22-31), NLopt"},
       {"disturbance", "Multi-harmonic external disturbance (paper eq. 14) and measurement noise"},
       {"observer", "Multiple-harmonics disturbance observer (eqs. 15-19) and feed-forward"},
       {"metrics", "Tracking metrics written to metrics.json"},

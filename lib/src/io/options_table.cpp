@@ -178,6 +178,62 @@ void addDisturbanceBlocks(std::vector<OptionDef>& t) {
   }
 }
 
+void addMpcCost(std::vector<OptionDef>& t) {
+  t.push_back(choice("mpc", "model", "unicycle",
+                     "prediction model: unicycle (eq. 1 vs the previewed reference) or polar "
+                     "(the paper's eqs. 20-21, alpha frozen; for reproduction)",
+                     {"unicycle", "polar"}));
+  t.push_back(integer("mpc", "horizon", "20", "prediction horizon n [steps]", 1, 400));
+  t.push_back(number("mpc", "dt_pred_s", "0",
+                     "prediction period [s]; 0 = the control period; else a multiple of it", 0));
+  t.push_back(choice("mpc", "preview", "full",
+                     "reference over the horizon: full (known future) or constant_twist (eq. 2 "
+                     "from the received state)",
+                     {"full", "constant_twist"}));
+  t.push_back(mat("mpc", "v", "[10 0 0; 0 10 0; 0 0 0.1]",
+                  "V of eq. 22 on [e_long e_lat e_theta] (polar: [e theta_e -])", 3, 3));
+  t.push_back(number("mpc", "terminal_factor", "10", "multiplies V at the last step", 0));
+  t.push_back(mat("mpc", "y", "[0.1 0; 0 0.1]", "Y of eq. 22 on the input increments du", 2, 2));
+  t.push_back(mat("mpc", "w", "[1 0; 0 1]", "W of eq. 22 on the relaxing factor gamma", 2, 2));
+}
+
+void addMpcBounds(std::vector<OptionDef>& t) {
+  t.push_back(vec("mpc", "u_min", "", "lower bound of u_m [m/s rad/s] (empty: -robot limits)", 2,
+                  true));
+  t.push_back(vec("mpc", "u_max", "", "upper bound of u_m [m/s rad/s] (empty: robot limits)", 2,
+                  true));
+  t.push_back(vec("mpc", "du_min", "[-0.05 -0.2]", "lower bound of du per prediction step", 2));
+  t.push_back(vec("mpc", "du_max", "[0.05 0.2]", "upper bound of du per prediction step", 2));
+  t.push_back(vec("mpc", "c_min", "[-0.05 -0.05]", "relaxing-factor gain c_min (< 0, eq. 23)", 2));
+  t.push_back(vec("mpc", "c_max", "[0.05 0.05]", "relaxing-factor gain c_max (> 0, eq. 23)", 2));
+  t.push_back(boolean("mpc", "state_bounds", "false", "bound the predicted error state"));
+  t.push_back(vec("mpc", "p_min", "[-1 -1 -3]", "lower state bound (with state_bounds)", 3));
+  t.push_back(vec("mpc", "p_max", "[1 1 3]", "upper state bound (with state_bounds)", 3));
+}
+
+void addMpcSolver(std::vector<OptionDef>& t) {
+  t.push_back(choice("mpc", "formulation", "reduced",
+                     "reduced (u_m unknowns, gamma eliminated) or literal (du and gamma, eqs. "
+                     "29-31); same optimum",
+                     {"reduced", "literal"}));
+  t.push_back(choice("mpc", "algorithm", "slsqp", "NLopt algorithm",
+                     {"slsqp", "mma", "ccsaq", "auglag", "lbfgs"}));
+  t.push_back(boolean("mpc", "precondition", "true",
+                      "reduced form: solve in Gauss-Newton-scaled coordinates"));
+  t.push_back(choice("mpc", "gradient", "analytic",
+                     "analytic (adjoint) or finite_difference (benchmark baseline)",
+                     {"analytic", "finite_difference"}));
+  t.push_back(positive("mpc", "xtol_rel", "1e-6", "NLopt relative tolerance on the unknowns"));
+  t.push_back(positive("mpc", "ftol_rel", "1e-10", "NLopt relative tolerance on the cost"));
+  t.push_back(integer("mpc", "max_evaluations", "1000", "evaluations per solve", 1, 1000000));
+  t.push_back(number("mpc", "max_solve_time_s", "0",
+                     "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)",
+                     0));
+  t.push_back(boolean("mpc", "warm_start", "true", "start from the shifted previous plan"));
+  t.push_back(choice("mpc", "integration", "euler", "unicycle prediction: euler (eq. 1) or "
+                     "exact_arc", {"euler", "exact_arc"}));
+}
+
 void addDisturbance(std::vector<OptionDef>& t) {
   t.push_back(boolean("disturbance", "enabled", "false", "apply the multi-harmonic disturbance"));
   t.push_back(choice("disturbance", "channel", "velocity",
@@ -213,7 +269,9 @@ void addObserver(std::vector<OptionDef>& t) {
 }
 
 void addController(std::vector<OptionDef>& t) {
-  t.push_back(choice("controller", "type", "kanayama", "tracking controller", {"kanayama"}));
+  t.push_back(choice("controller", "type", "kanayama",
+                     "feedback law: kanayama (baseline) or mpc (relaxing-factor MPC, eqs. 22-31)",
+                     {"kanayama", "mpc"}));
   t.push_back(number("kanayama", "kx", "2", "longitudinal gain [1/s]", 0));
   t.push_back(number("kanayama", "ky", "60", "lateral gain [1/m^2]", 0));
   t.push_back(number("kanayama", "ktheta", "6", "heading gain [1/m]", 0));
@@ -225,6 +283,9 @@ void addOutputs(std::vector<OptionDef>& t) {
   t.push_back(boolean("metrics", "compare_without_compensation", "false",
                       "also run without the observer (same disturbance) and report both"));
   t.push_back(boolean("output", "rawlog", "true", "write run.rawlog (MRPT observations-only)"));
+  t.push_back(boolean("output", "record_timing", "true",
+                      "write measured solve times (the only run.csv values that differ between "
+                      "identical runs)"));
 }
 
 }  // namespace
@@ -235,6 +296,9 @@ std::vector<OptionDef> buildOptionTable() {
   addRobot(t);
   addReference(t);
   addController(t);
+  addMpcCost(t);
+  addMpcBounds(t);
+  addMpcSolver(t);
   addDisturbance(t);
   addObserver(t);
   addOutputs(t);

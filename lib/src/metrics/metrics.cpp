@@ -86,7 +86,38 @@ Metrics trackingMetrics(const std::vector<StepRecord>& records, double period_s,
   m.add("control_effort", effort);
   m.add("control_variation", variation);
   m.add("saturated_steps", saturated);
+  addSolverMetrics(records, m);
   return m;
+}
+
+void addSolverMetrics(const std::vector<StepRecord>& records, Metrics& m) {
+  std::vector<double> times;
+  times.reserve(records.size());
+  int rungs[5] = {0, 0, 0, 0, 0};
+  int not_ok = 0, slack_steps = 0, guarded = 0;
+  double slack_sum = 0.0;
+  for (const auto& r : records) {
+    const ControlDiagnostics& d = r.diagnostics;
+    times.push_back(d.solve_time_s);
+    if (d.fallback_rung >= 0 && d.fallback_rung <= 4) ++rungs[d.fallback_rung];
+    not_ok += d.solver_status != 0;
+    slack_steps += d.slack.sum() > 0.0;
+    slack_sum += d.slack.sum();
+    guarded += d.feedforward_guarded;
+  }
+  std::sort(times.begin(), times.end());
+  auto pct = [&](double q) {
+    return times.empty() ? 0.0 : times[std::min(times.size() - 1, static_cast<size_t>(q * times.size()))];
+  };
+  m.add("solve_time_median_s", pct(0.5));
+  m.add("solve_time_p99_s", pct(0.99));
+  m.add("solve_time_max_s", times.empty() ? 0.0 : times.back());
+  m.add("solver_not_ok_steps", not_ok);
+  for (int i = 1; i <= 4; ++i) m.add("fallback_rung" + std::to_string(i) + "_steps", rungs[i]);
+  m.add("fallback_steps", rungs[1] + rungs[2] + rungs[3] + rungs[4]);
+  m.add("slack_active_steps", slack_steps);
+  m.add("slack_sum", slack_sum);
+  m.add("feedforward_guarded_steps", guarded);
 }
 
 }  // namespace agtrack

@@ -54,12 +54,20 @@ std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::stri
 }
 
 std::unique_ptr<Controller> buildController(const Config& c, const DisturbanceOptions& d) {
-  KanayamaGains g;
-  g.kx = c.getDouble("kanayama", "kx");
-  g.ky = c.getDouble("kanayama", "ky");
-  g.ktheta = c.getDouble("kanayama", "ktheta");
-  std::unique_ptr<Controller> feedback = std::make_unique<KanayamaController>(g);
-  const ObserverModel model = ObserverModel::kUnicycle;
+  const bool mpc = c.getString("controller", "type") == "mpc";
+  std::unique_ptr<Controller> feedback;
+  if (mpc) {
+    feedback = buildMpcController(c);
+  } else {
+    KanayamaGains g;
+    g.kx = c.getDouble("kanayama", "kx");
+    g.ky = c.getDouble("kanayama", "ky");
+    g.ktheta = c.getDouble("kanayama", "ktheta");
+    feedback = std::make_unique<KanayamaController>(g);
+  }
+  const ObserverModel model = mpc && c.getString("mpc", "model") == "polar"
+                                  ? ObserverModel::kPolar
+                                  : ObserverModel::kUnicycle;
   auto observer = observerFromConfig(c, d, model == ObserverModel::kPolar ? 2 : 3);
   if (!observer) return feedback;
   CompensationOptions co;
@@ -166,6 +174,9 @@ RunOutcome runScenario(const Config& config, const std::function<void(double)>& 
   DiffDrivePlant plant(s.plant, s.loop.period_s);
   RunOutcome out;
   out.records = runClosedLoop(s.loop, *s.reference, *s.controller, plant);
+  if (!config.getBool("output", "record_timing")) {
+    for (auto& r : out.records) r.diagnostics.solve_time_s = 0.0;  // bit-identical outputs
+  }
   out.metrics = trackingMetrics(out.records, s.loop.period_s, s.steady_state_start_s);
   addDisturbanceMetrics(out.records, s.steady_state_start_s, out.metrics);
   if (config.getBool("metrics", "compare_without_compensation")) {

@@ -66,6 +66,8 @@ TEST(App, RunWritesResultsAndIsDeterministic) {
     fs::remove_all(d);
     const Result r = run({"run", "--quiet", "--set", "simulation.duration_s=2", "--set",
                           "metrics.steady_state_start_s=1", "--set", "robot.odometry_noise=true",
+                          "--set", "disturbance.pose_noise_xy_m=0.001", "--set",
+                          "output.record_timing=false",
                           "--out", d.string()});
     ASSERT_EQ(r.code, kExitOk) << r.err;
   }

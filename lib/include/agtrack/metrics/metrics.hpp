@@ -30,4 +30,8 @@ class Metrics {
 Metrics trackingMetrics(const std::vector<StepRecord>& records, double period_s,
                         double steady_state_start_s);
 
+/// Solver statistics: solve time median/p99/max, steps whose status was not ok, steps per
+/// fallback rung (1-4, see agtrack/mpc/mpc.hpp), steps with an active relaxing factor.
+void addSolverMetrics(const std::vector<StepRecord>& records, Metrics& metrics);
+
 }  // namespace agtrack

@@ -8,6 +8,7 @@
 #include "agtrack/control/controller.hpp"
 #include "agtrack/io/config.hpp"
 #include "agtrack/metrics/metrics.hpp"
+#include "agtrack/mpc/options.hpp"
 #include "agtrack/observer/harmonic_observer.hpp"
 #include <optional>
 #include "agtrack/reference/reference.hpp"
@@ -33,6 +34,11 @@ DisturbanceOptions disturbanceFromConfig(const Config& config, double T);
 std::optional<HarmonicObserver> observerFromConfig(const Config& config,
                                                    const DisturbanceOptions& disturbance,
                                                    int output_dim);
+
+/// [mpc] as MpcOptions (u bounds default to the robot limits); validated.
+MpcOptions mpcOptionsFromConfig(const Config& config);
+/// The MPC feedback law of [mpc].
+std::unique_ptr<Controller> buildMpcController(const Config& config);
 
 /// Builds every component from `config`. Throws ConfigError for inconsistent settings.
 Scenario buildScenario(const Config& config);
