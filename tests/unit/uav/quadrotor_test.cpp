@@ -104,7 +104,6 @@ TEST(QuadrotorModel, Rk4ErrorShrinksAtFourthOrderWhenStepIsHalved) {
   };
   const double e1 = error(32), e2 = error(64);
   const double ratio = e1 / e2;
-  RecordProperty("rk4_ratio", std::to_string(ratio));
   EXPECT_GT(ratio, 12.0) << "e(T/32) = " << e1 << ", e(T/64) = " << e2;
   EXPECT_LT(ratio, 20.0) << "e(T/32) = " << e1 << ", e(T/64) = " << e2;
 }
