@@ -76,7 +76,7 @@ class Mission {
   static Mission waypoints(const TakeoffOptions& takeoff, const WaypointOptions& waypoints);
 
   SetPoint at(double t) const;
-  double duration() const { return starts_.empty() ? 0.0 : end_time_; }
+  double duration() const { return end_time_; }
   /// The ground point the UAV takes off from.
   Eigen::Vector3d start() const { return at(0.0).p; }
   const std::string& describe() const { return description_; }
