@@ -45,7 +45,7 @@ struct FlightLog {
 /// Flies `mission` from rest, level, on the ground at the mission's start point (x, y, 0). The
 /// ground is a floor: the UAV cannot sink below z = 0 and does not slide while touching it.
 /// Throws std::invalid_argument for invalid options. Thrust and torque saturate, so the state
-/// stays bounded for any valid gains (a badly tuned loop oscillates, it cannot overflow).
+/// stays finite for any valid gains (a badly tuned loop oscillates or drifts, without NaNs).
 FlightLog simulateFlight(const Mission& mission, const FlightOptions& options);
 
 /// acos of R(2,2), robust to rounding just outside [-1, 1].
