@@ -118,7 +118,7 @@ void validateValue(const OptionDef& def, const std::string& text, const std::str
     }
     case OptionKind::kMatrix: {
       const Eigen::MatrixXd m = parseMatrix(text, what);
-      if (m.rows() != def.rows || m.cols() != def.cols) {
+      if ((def.rows > 0 && m.rows() != def.rows) || m.cols() != def.cols) {
         fail(what, "'" + text + "' is " + std::to_string(m.rows()) + "x" +
                        std::to_string(m.cols()) + ", expected " + describeExpected(def));
       }

@@ -29,6 +29,7 @@ const std::vector<std::pair<std::string, std::string>>& sections() {
       {"robot", "The AMR (differential drive, MRPT CVehicleSimul_DiffDriven): start pose, limits, "
                 "actuator dynamics, odometry noise"},
       {"reference", "The target trajectory (ground projection of the UAV, paper eq. 2)"},
+      {"uav", "The simulated quadrotor (reference.type = quadrotor): mission, airframe, wind"},
       {"controller", "Which tracking controller runs"},
       {"kanayama", "Kanayama tracking law (baseline controller)"},
       {"mpc", "Model predictive controller with relaxing factor (paper eqs. 22-31), NLopt"},
@@ -89,8 +90,8 @@ std::string describeExpected(const OptionDef& d) {
       return (d.rows > 0 ? "a vector of " + std::to_string(d.rows) + " numbers" : "a vector") +
              range + " ([a b ...])";
     case OptionKind::kMatrix:
-      return "a " + std::to_string(d.rows) + "x" + std::to_string(d.cols) + " matrix" + range +
-             " ([a b; c d])";
+      return "a " + (d.rows > 0 ? std::to_string(d.rows) : std::string("N")) + "x" +
+             std::to_string(d.cols) + " matrix" + range + " ([a b; c d])";
   }
   return "";
 }

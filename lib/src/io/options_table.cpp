@@ -113,7 +113,7 @@ void addBroadcast(std::vector<OptionDef>& t) {
 void addReference(std::vector<OptionDef>& t) {
   t.push_back(choice("reference", "type", "circle",
                      "trajectory generator, or a recorded path (rawlog, text)",
-                     {"circle", "lemniscate", "line", "s_curve", "rawlog", "text"}));
+                     {"circle", "lemniscate", "line", "s_curve", "rawlog", "text", "quadrotor"}));
   t.push_back(number("reference", "x0", "0", "start x [m] (circle, line, s_curve)"));
   t.push_back(number("reference", "y0", "0", "start y [m] (circle, line, s_curve)"));
   t.push_back(number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)"));
@@ -268,6 +268,44 @@ void addObserver(std::vector<OptionDef>& t) {
                      0, 1, true));
 }
 
+void addUavMission(std::vector<OptionDef>& t) {
+  t.push_back(choice("uav", "mission", "circle",
+                     "flight after take-off and hover: circle, figure8, waypoints or hover",
+                     {"circle", "figure8", "waypoints", "hover"}));
+  t.push_back(positive("uav", "altitude_m", "1.5", "flight altitude [m]"));
+  t.push_back(positive("uav", "climb_rate_mps", "0.5", "take-off climb speed [m/s]"));
+  t.push_back(number("uav", "hover_s", "3", "hover at altitude before the pattern [s]", 0));
+  t.push_back(number("uav", "center_x", "0", "circle / figure-8 centre x [m]"));
+  t.push_back(number("uav", "center_y", "0.8", "circle / figure-8 centre y [m]"));
+  t.push_back(positive("uav", "radius_m", "0.8", "circle radius [m]"));
+  t.push_back(positive("uav", "speed_mps", "0.3", "circle speed / waypoint cruise speed [m/s]"));
+  t.push_back(positive("uav", "laps", "10", "circle / figure-8 laps"));
+  t.push_back(positive("uav", "max_accel_mps2", "0.5", "set-point acceleration bound [m/s^2]"));
+  t.push_back(positive("uav", "half_width_m", "1.0", "figure-8 half width [m]"));
+  t.push_back(positive("uav", "period_s", "30", "figure-8 period [s]"));
+  OptionDef wp = mat("uav", "waypoints", "[1 0 1.5; 1 1 1.5; 0 1 1.5; 0 0 1.5]",
+                     "waypoints, one row x y z [m] each", 0, 3);
+  t.push_back(wp);
+  t.push_back(number("uav", "dwell_s", "0", "hover at each waypoint [s]", 0));
+}
+
+void addUavAirframe(std::vector<OptionDef>& t) {
+  t.push_back(positive("uav", "mass_kg", "1.2", "quadrotor mass [kg]"));
+  t.push_back(number("uav", "max_tilt_deg", "25", "tilt limit of the attitude set point [deg]", 1,
+                     80));
+  t.push_back(positive("uav", "integration_rate_hz", "500", "RK4 rate of the flight model [Hz]"));
+  t.push_back(positive("uav", "output_rate_hz", "50",
+                       "rate of the logged flight, the reference samples [Hz] (divides the "
+                       "integration rate)"));
+  t.push_back(choice("uav", "yaw", "fixed", "yaw: fixed (0) or face_travel",
+                     {"fixed", "face_travel"}));
+  t.push_back(vec("uav", "wind_amplitude_n", "[0 0 0]",
+                  "harmonic wind force amplitude per axis [N] (eq. 14 style)", 3));
+  t.push_back(number("uav", "wind_omega_radps", "0.5", "harmonic wind frequency [rad/s]", 0));
+  t.push_back(vec("uav", "wind_noise_std_n", "[0 0 0]", "white wind force std per axis [N]", 3));
+  t.back().min = 0;
+}
+
 void addController(std::vector<OptionDef>& t) {
   t.push_back(choice("controller", "type", "kanayama",
                      "feedback law: kanayama (baseline) or mpc (relaxing-factor MPC, eqs. 22-31)",
@@ -295,6 +333,8 @@ std::vector<OptionDef> buildOptionTable() {
   addSimulation(t);
   addRobot(t);
   addReference(t);
+  addUavMission(t);
+  addUavAirframe(t);
   addController(t);
   addMpcCost(t);
   addMpcBounds(t);

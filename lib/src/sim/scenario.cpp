@@ -22,6 +22,7 @@ Pose2 startPose(const Config& c, const std::string& section) {
 std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::string>& warnings) {
   const std::string type = c.getString("reference", "type");
   if (type == "rawlog" || type == "text") return buildRecordedReference(c, warnings);
+  if (type == "quadrotor") return buildQuadrotorReference(c, warnings);
   const Pose2 start = startPose(c, "reference");
   const double v = c.getDouble("reference", "v");
   if (type == "circle") {
@@ -130,7 +131,7 @@ Scenario buildScenario(const Config& c) {
   s.reference = buildReference(c, s.warnings);
   if (auto* rec = dynamic_cast<SampledReference*>(s.reference.get())) {
     checkRecordedFeasibility(c, *rec, s);
-    if (rec->duration() < s.loop.duration_s) {
+    if (rec->duration() < s.loop.duration_s && c.getString("reference", "type") != "quadrotor") {
       s.warnings.push_back("the recorded reference ends at t = " + std::to_string(rec->duration()) +
                            " s, before simulation.duration_s; the target then stands still");
     }

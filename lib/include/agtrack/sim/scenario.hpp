@@ -28,6 +28,10 @@ struct Scenario {
   FeasibilityReport feasibility;      ///< of a recorded reference (samples = 0 otherwise)
 };
 
+/// reference.type = quadrotor: the simulated UAV's flight ([uav]) projected onto the ground.
+std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& config,
+                                                         std::vector<std::string>& warnings);
+
 /// [disturbance] as loop options (blocks validated; T converts frequency/decay blocks).
 DisturbanceOptions disturbanceFromConfig(const Config& config, double T);
 /// The observer of [observer], or none when disabled. Throws ConfigError (e.g. unobservable).

@@ -1,0 +1,95 @@
+// reference.type = quadrotor: fly the simulated UAV, project its flight onto the ground and turn
+// it into an AMR reference (sec. 2.1, eq. 2).
+#include <cmath>
+
+#include "agtrack/sim/scenario.hpp"
+#include "agtrack/uav/flight.hpp"
+
+namespace agtrack {
+
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+Mission missionFromConfig(const Config& c) {
+  TakeoffOptions take;
+  take.altitude_m = c.getDouble("uav", "altitude_m");
+  take.climb_rate = c.getDouble("uav", "climb_rate_mps");
+  take.hover_s = c.getDouble("uav", "hover_s");
+  const Eigen::Vector2d center(c.getDouble("uav", "center_x"), c.getDouble("uav", "center_y"));
+  const std::string type = c.getString("uav", "mission");
+  if (type == "circle") {
+    CircleOptions o;
+    o.center = center;
+    o.radius_m = c.getDouble("uav", "radius_m");
+    o.speed = c.getDouble("uav", "speed_mps");
+    o.laps = c.getDouble("uav", "laps");
+    o.max_accel = c.getDouble("uav", "max_accel_mps2");
+    return Mission::circle(take, o);
+  }
+  if (type == "figure8") {
+    Figure8Options o;
+    o.center = center;
+    o.half_width_m = c.getDouble("uav", "half_width_m");
+    o.period_s = c.getDouble("uav", "period_s");
+    o.laps = c.getDouble("uav", "laps");
+    return Mission::figure8(take, o);
+  }
+  if (type == "waypoints") {
+    WaypointOptions o;
+    const Eigen::MatrixXd w = c.getMatrix("uav", "waypoints");
+    for (Eigen::Index i = 0; i < w.rows(); ++i) o.waypoints.emplace_back(w.row(i).transpose());
+    o.cruise_speed = c.getDouble("uav", "speed_mps");
+    o.max_accel = c.getDouble("uav", "max_accel_mps2");
+    o.dwell_s = c.getDouble("uav", "dwell_s");
+    return Mission::waypoints(take, o);
+  }
+  return Mission::hover(center, take);
+}
+
+FlightOptions flightOptionsFromConfig(const Config& c, double duration_s) {
+  FlightOptions f;
+  f.params.mass_kg = c.getDouble("uav", "mass_kg");
+  f.params.max_thrust_n = 2.5 * f.params.mass_kg * f.params.gravity;  // thrust-to-weight 2.5
+  f.integration_rate_hz = c.getDouble("uav", "integration_rate_hz");
+  f.output_rate_hz = c.getDouble("uav", "output_rate_hz");
+  f.duration_s = duration_s;
+  f.seed = static_cast<unsigned>(c.getInt("simulation", "seed"));
+  f.max_tilt_deg = c.getDouble("uav", "max_tilt_deg");
+  f.yaw_mode = c.getString("uav", "yaw") == "fixed" ? YawMode::kFixed : YawMode::kFaceTravel;
+  const Eigen::Vector3d amp = c.getVector("uav", "wind_amplitude_n");
+  if (amp.norm() > 0) {
+    WindHarmonic h;
+    h.amplitude_n = amp;
+    h.omega_rad_s = c.getDouble("uav", "wind_omega_radps");
+    f.wind.harmonics.push_back(h);
+  }
+  f.wind.noise_std_n = c.getVector("uav", "wind_noise_std_n");
+  return f;
+}
+
+}  // namespace
+
+std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
+                                                         std::vector<std::string>& warnings) {
+  try {
+    const Mission mission = missionFromConfig(c);
+    // Fly past the end of the run so the MPC preview (up to a few seconds) stays defined.
+    const double duration = c.getDouble("simulation", "duration_s") + 10.0;
+    const FlightLog log = simulateFlight(mission, flightOptionsFromConfig(c, duration));
+    if (mission.duration() < c.getDouble("simulation", "duration_s")) {
+      warnings.push_back("the UAV mission ends at t = " + std::to_string(mission.duration()) +
+                         " s, before simulation.duration_s; the UAV then hovers");
+    }
+    if (log.max_tilt_reached_rad > c.getDouble("uav", "max_tilt_deg") * kDegToRad * 1.02) {
+      warnings.push_back("the UAV exceeded its tilt limit");
+    }
+    return std::make_unique<SampledReference>(
+        log.positions, SampledReferenceOptions{},
+        "quadrotor " + mission.describe() + ", ground projection");
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(c.source() + ": " + e.what());
+  }
+}
+
+}  // namespace agtrack
