@@ -174,24 +174,6 @@ SolveSummary NloptBackend::minimize(NlpCallbacks& problem, Eigen::VectorXd& x,
 
 }  // namespace
 
-const char* toString(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::kOk:
-      return "ok";
-    case SolveStatus::kMaxEvaluations:
-      return "max_evaluations";
-    case SolveStatus::kTimeLimit:
-      return "time_limit";
-    case SolveStatus::kInfeasible:
-      return "infeasible";
-    case SolveStatus::kFailure:
-      return "failure";
-    case SolveStatus::kInvalidProblem:
-      return "invalid_problem";
-  }
-  return "unknown";
-}
-
 std::unique_ptr<SolverBackend> makeNloptBackend(const MpcOptions& options) {
   return std::make_unique<NloptBackend>(options);
 }

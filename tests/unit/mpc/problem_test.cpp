@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -123,7 +124,12 @@ INSTANTIATE_TEST_SUITE_P(
     ModelsAndFormulations, ProblemGradient,
     ::testing::Combine(::testing::Values(MpcModel::kUnicycle, MpcModel::kPolar),
                        ::testing::Values(MpcFormulation::kReduced, MpcFormulation::kLiteral),
-                       ::testing::Values(Integration::kEuler, Integration::kExactArc)));
+                       ::testing::Values(Integration::kEuler, Integration::kExactArc)),
+    [](const auto& info) {
+      return std::string(std::get<0>(info.param) == MpcModel::kUnicycle ? "Unicycle" : "Polar") +
+             (std::get<1>(info.param) == MpcFormulation::kReduced ? "Reduced" : "Literal") +
+             (std::get<2>(info.param) == Integration::kEuler ? "Euler" : "ExactArc");
+    });
 
 TEST(MpcProblem, LiteralAndReducedCostsAgreeAtMinimalSlack) {
   std::mt19937 rng(3);

@@ -42,8 +42,10 @@ struct MpcInput {
 struct MpcResult {
   Twist2 u_m = Twist2::Zero();    ///< feedback input u_m(k)
   Twist2 gamma = Twist2::Zero();  ///< relaxing factor gamma(k|k) of u_m(k) - u_m(k-1)
-  SolveSummary summary;           ///< of the last solve attempted this step
-  int fallback_rung = 0;          ///< see the table above
+  /// Status, message and cost of the last solve attempted this step; evaluations and
+  /// solve_time_s are summed over all attempts of the step (a rung-2 step has two).
+  SolveSummary summary;
+  int fallback_rung = 0;  ///< see the table above
 };
 
 /// Fallback rungs (values of MpcResult::fallback_rung).
@@ -71,7 +73,8 @@ class ModelPredictiveController {
   void reset();
 
   const MpcOptions& options() const;
-  /// The current plan u_m(k+j|k), 2 x n (valid after a step with rung <= 3).
+  /// The current plan u_m(k+j|k), 2 x n (valid after a step with rung <= 3; the warm start of
+  /// the next step is this plan shifted by one control period).
   const Eigen::Matrix2Xd& plan() const;
 
  private:

@@ -52,7 +52,8 @@ struct MpcOptions {
   /// values make the eliminated (C1) slack ill-conditioned for quasi-Newton solvers.
   Eigen::Matrix2d W = Eigen::Vector2d(1.0, 1.0).asDiagonal();
 
-  // eq. 23. Defaults: QBot 2 / Kobuki limits (design notes erratum 7); du per prediction step.
+  // eq. 23. Defaults: QBot 2 / Kobuki limits (design notes erratum 7). du is per prediction
+  // step, also for the first increment u_m(k) - u_m(k-1) (one control period) when dt_pred > T.
   Eigen::Vector2d u_min{-0.7, -3.14159265358979323846};
   Eigen::Vector2d u_max{0.7, 3.14159265358979323846};
   Eigen::Vector2d du_min{-0.05, -0.2};
@@ -78,9 +79,11 @@ struct MpcOptions {
   MpcGradient gradient = MpcGradient::kAnalytic;
   double xtol_rel = 1e-6;
   double ftol_rel = 1e-10;
-  int max_evaluations = 1000;     ///< start-up transients with active slack need ~850 (SLSQP)
-  double max_solve_time_s = 0.0;  ///< wall budget per solve; 0 = none
-  bool warm_start = true;         ///< start from the shifted previous plan
+  /// Cost evaluations per solve. Tracking steps need 3-10; start-up transients with active
+  /// slack up to ~550 (measured, SLSQP preconditioned, n = 20, 0.14 m offset from rest).
+  int max_evaluations = 1000;
+  double max_solve_time_s = 0.0;                  ///< wall budget per solve; 0 = none
+  bool warm_start = true;                         ///< start from the shifted previous plan
   Integration integration = Integration::kEuler;  ///< unicycle prediction (eq. 1 is Euler)
 
   /// Throws std::invalid_argument "mpc.<key> = <value>: <rule>" for the first broken rule.
