@@ -125,10 +125,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values(MpcModel::kUnicycle, MpcModel::kPolar),
                        ::testing::Values(MpcFormulation::kReduced, MpcFormulation::kLiteral),
                        ::testing::Values(Integration::kEuler, Integration::kExactArc)),
-    [](const auto& info) {
-      return std::string(std::get<0>(info.param) == MpcModel::kUnicycle ? "Unicycle" : "Polar") +
-             (std::get<1>(info.param) == MpcFormulation::kReduced ? "Reduced" : "Literal") +
-             (std::get<2>(info.param) == Integration::kEuler ? "Euler" : "ExactArc");
+    [](const auto& param_info) {
+      return std::string(std::get<0>(param_info.param) == MpcModel::kUnicycle ? "Unicycle"
+                                                                              : "Polar") +
+             (std::get<1>(param_info.param) == MpcFormulation::kReduced ? "Reduced" : "Literal") +
+             (std::get<2>(param_info.param) == Integration::kEuler ? "Euler" : "ExactArc");
     });
 
 TEST(MpcProblem, LiteralAndReducedCostsAgreeAtMinimalSlack) {
