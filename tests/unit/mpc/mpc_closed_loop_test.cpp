@@ -25,14 +25,16 @@ struct LoopStats {
   Eigen::Vector3d final_error = Eigen::Vector3d::Zero();
 };
 
-LoopStats runCircle(const MpcOptions& options, Integration plant, bool full_preview) {
+LoopStats runCircle(const MpcOptions& options, Integration plant, bool full_preview,
+                    const Pose2& start = Pose2(0.1, -0.1, 0.3), int steps = kSteps,
+                    const Twist2& u0 = Twist2::Zero()) {
   ModelPredictiveController mpc(options, kT);
   const CircleReference circle(Pose2(0.0, 0.0, 0.0), 0.3, 0.3);
-  Pose2 pose(0.1, -0.1, 0.3);
-  Twist2 u = Twist2::Zero();
+  Pose2 pose = start;
+  Twist2 u = u0;
   std::vector<ReferenceSample> preview;
   LoopStats stats;
-  for (int k = 0; k < kSteps; ++k) {
+  for (int k = 0; k < steps; ++k) {
     MpcInput in;
     in.t = k * kT;
     in.reference = circle.at(in.t);
@@ -51,7 +53,7 @@ LoopStats runCircle(const MpcOptions& options, Integration plant, bool full_prev
     pose = unicycleStep(pose, u, kT, plant);
     pose(2) = wrapAngle(pose(2));
   }
-  const Pose2 target = circle.at(kSteps * kT).pose();
+  const Pose2 target = circle.at(steps * kT).pose();
   stats.final_position_error = positionError(pose, target);
   stats.final_error = referenceFrameError(pose, target);
   return stats;
@@ -96,6 +98,25 @@ TEST(MpcClosedLoop, PolarModelRunsWithoutFallback) {
   std::cout << "[ polar ] final position error " << s.final_position_error << " m, error "
             << s.final_error.transpose() << "\n";
 }
+
+class MpcClosedLoopAlgorithm : public ::testing::TestWithParam<MpcAlgorithm> {};
+
+TEST_P(MpcClosedLoopAlgorithm, ConvergesFromSmallOffsetWithEverySolveSucceeding) {
+  MpcOptions o;
+  o.algorithm = GetParam();
+  // 5 s from 2 cm / 0.05 rad off the reference, already moving with the feed-forward input.
+  // (From rest, MMA and CCSAQ exceed max_evaluations = 1000 in a few slack-active steps.)
+  const int steps = 250;
+  const LoopStats s =
+      runCircle(o, Integration::kEuler, true, Pose2(0.0, 0.02, 0.05), steps, Twist2(0.3, 0.3));
+  EXPECT_EQ(s.solved, steps);
+  EXPECT_LT(s.final_position_error, 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, MpcClosedLoopAlgorithm,
+                         ::testing::Values(MpcAlgorithm::kSlsqp, MpcAlgorithm::kMma,
+                                           MpcAlgorithm::kCcsaq, MpcAlgorithm::kAuglag,
+                                           MpcAlgorithm::kLbfgs));
 
 }  // namespace
 }  // namespace agtrack

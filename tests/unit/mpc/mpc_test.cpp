@@ -75,6 +75,20 @@ TEST(ModelPredictiveController, SlackIsPositiveWhenForcedJumpExceedsIncrementBou
   EXPECT_EQ(r.gamma(1), 0.0);
 }
 
+TEST(ModelPredictiveController, TimeBudgetExhaustedGivesTimeLimitStatusAndUsableInput) {
+  MpcOptions o;
+  o.max_solve_time_s = 1e-9;  // expires before the first iteration completes
+  ModelPredictiveController mpc(o, kT);
+  const LineReference line(Pose2(0.0, 0.0, 0.0), 0.5);
+  std::vector<ReferenceSample> preview;
+  const MpcResult r =
+      mpc.step(inputAt(line, 0.0, Pose2(0.0, 0.1, 0.0), Twist2(0.5, 0.0), kT, o.horizon, preview));
+  EXPECT_EQ(r.summary.status, SolveStatus::kTimeLimit);
+  EXPECT_EQ(r.fallback_rung, kRungBestIterate);
+  EXPECT_TRUE(r.u_m.allFinite());
+  EXPECT_TRUE((r.u_m.array() >= o.u_min.array()).all() && (r.u_m.array() <= o.u_max.array()).all());
+}
+
 class FormulationEquivalence : public ::testing::TestWithParam<int> {};
 
 TEST_P(FormulationEquivalence, LiteralAndReducedReachTheSameOptimum) {
