@@ -24,38 +24,35 @@ void MpcProblem::stateJacobian() {
   }
 }
 
-void MpcProblem::inequalities(const double* x, double* c, double* jac) {
-  const int D = dimension();
-  const int m = numInequalities();
-  if (jac) std::fill(jac, jac + static_cast<size_t>(m) * static_cast<size_t>(D), 0.0);
-  inputsFromVariables(x, U_);
-  int row = 0;
-  if (literal_) {
-    const int n2 = 2 * n_;
-    for (int j = 0; j < n_; ++j) {
-      for (int ch = 0; ch < 2; ++ch) {
-        const int r = 2 * j + ch;
-        const double du = x[r], gamma = x[n2 + r];
-        c[r] = U_(ch, j) - options_.u_max(ch);
-        c[n2 + r] = options_.u_min(ch) - U_(ch, j);
-        c[2 * n2 + r] = du - options_.du_max(ch) - gamma * options_.c_max(ch);
-        c[3 * n2 + r] = options_.du_min(ch) + gamma * options_.c_min(ch) - du;
-        if (!jac) continue;
-        for (int l = 0; l <= j; ++l) {  // U_j = u_prev + sum_{l<=j} du_l
-          jac[r * D + 2 * l + ch] = 1.0;
-          jac[(n2 + r) * D + 2 * l + ch] = -1.0;
-        }
-        jac[(2 * n2 + r) * D + r] = 1.0;
-        jac[(2 * n2 + r) * D + n2 + r] = -options_.c_max(ch);
-        jac[(3 * n2 + r) * D + r] = -1.0;
-        jac[(3 * n2 + r) * D + n2 + r] = options_.c_min(ch);
+// kLiteral rows 0..8n-1: input bounds on U_j = u_prev + sum_{l<=j} du_l and the relaxed
+// increment bounds of eq. 23.
+void MpcProblem::literalInequalities(const double* x, double* c, double* jac) const {
+  const int D = dimension(), n2 = 2 * n_;
+  for (int j = 0; j < n_; ++j) {
+    for (int ch = 0; ch < 2; ++ch) {
+      const int r = 2 * j + ch;
+      const double du = x[r], gamma = x[n2 + r];
+      c[r] = U_(ch, j) - options_.u_max(ch);
+      c[n2 + r] = options_.u_min(ch) - U_(ch, j);
+      c[2 * n2 + r] = du - options_.du_max(ch) - gamma * options_.c_max(ch);
+      c[3 * n2 + r] = options_.du_min(ch) + gamma * options_.c_min(ch) - du;
+      if (!jac) continue;
+      for (int l = 0; l <= j; ++l) {
+        jac[r * D + 2 * l + ch] = 1.0;
+        jac[(n2 + r) * D + 2 * l + ch] = -1.0;
       }
+      jac[(2 * n2 + r) * D + r] = 1.0;
+      jac[(2 * n2 + r) * D + n2 + r] = -options_.c_max(ch);
+      jac[(3 * n2 + r) * D + r] = -1.0;
+      jac[(3 * n2 + r) * D + n2 + r] = options_.c_min(ch);
     }
-    row = 4 * n2;
   }
-  if (!options_.state_bounds) return;
+}
+
+// State-bound rows (from `row` on) at the plan U_ (set by the caller).
+void MpcProblem::stateInequalities(int row, double* c, double* jac) {
+  const int D = dimension(), sn = s_ * n_;
   rollout(U_, jac != nullptr);
-  const int sn = s_ * n_;
   for (int j = 0; j < n_; ++j) {
     for (int r = 0; r < s_; ++r) {
       c[row + s_ * j + r] = states_(r, j) - options_.p_max(r);
@@ -65,12 +62,11 @@ void MpcProblem::inequalities(const double* x, double* c, double* jac) {
   if (!jac) return;
   stateJacobian();
   for (int R = 0; R < sn; ++R) {
-    const int j = R / s_;
     double* upper = jac + (row + R) * D;
     double* lower = jac + (row + sn + R) * D;
     for (int ch = 0; ch < 2; ++ch) {
       double sum = 0.0;  // kLiteral: dS_j / d du_l = sum_{i=l}^{j} dS_j / dU_i
-      for (int i = j; i >= 0; --i) {
+      for (int i = R / s_; i >= 0; --i) {
         const double d = dS_dU_(R, 2 * i + ch);
         sum += d;
         const double value = literal_ ? sum : d;
@@ -79,6 +75,14 @@ void MpcProblem::inequalities(const double* x, double* c, double* jac) {
       }
     }
   }
+}
+
+void MpcProblem::inequalities(const double* x, double* c, double* jac) {
+  const int m = numInequalities();
+  if (jac) std::fill(jac, jac + static_cast<size_t>(m) * static_cast<size_t>(dimension()), 0.0);
+  inputsFromVariables(x, U_);
+  if (literal_) literalInequalities(x, c, jac);
+  if (options_.state_bounds) stateInequalities(literal_ ? 8 * n_ : 0, c, jac);
 }
 
 }  // namespace agtrack

@@ -64,6 +64,8 @@ class MpcProblem final : public NlpCallbacks {
   double trackingCost(Eigen::Matrix2Xd* gU);
   double incrementCost(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd* gU) const;
   void stateJacobian();
+  void literalInequalities(const double* x, double* c, double* jac) const;
+  void stateInequalities(int row, double* c, double* jac);
   void inputsToVariableGradient(const Eigen::Matrix2Xd& gU, double* grad) const;
 
   MpcOptions options_;
