@@ -7,17 +7,20 @@
 // MpcResult::fallback_rung says which rung produced u_m; summary.status is the status of the
 // last solve attempted.
 //
-//   rung | condition                                        | u_m(k)
-//   -----+--------------------------------------------------+-----------------------------------
-//    0   | solve returned kOk (feasible)                    | plan[0] of the solution
-//    1   | kMaxEvaluations / kTimeLimit with a finite        | plan[0] of the best iterate
-//        | iterate inside the bounds and constraints        |
-//    2   | otherwise: re-solve from a cold start            | plan[0] of the re-solve (accepted
-//        | (u_m = feed-forward (v_r, w_r) clamped to bounds) | under the rung 0/1 conditions)
-//    3   | re-solve failed too, a previous plan exists      | next input of the previous plan
-//    4   | no usable plan                                   | safe stop: u_m(k-1) moved towards 0
-//        |                                                  | by at most the du bounds (scaled
-//        |                                                  | to the control period)
+//   rung | condition                                         | u_m(k)
+//   -----+---------------------------------------------------+----------------------------------
+//    0   | solve returned kOk (feasible)                     | plan[0] of the solution
+//    1   | kMaxEvaluations / kTimeLimit with a finite         | plan[0] of the best iterate
+//        | iterate inside the bounds and constraints         |
+//    2   | otherwise, if the first attempt was warm started: | plan[0] of the re-solve (accepted
+//        | re-solve from a cold start (feed-forward          | under the rung 0/1 conditions)
+//        | (v_r, w_r), rate limited from u_m(k-1) by the     |
+//        | du bounds, clamped to the input bounds)           |
+//    3   | no accepted solve, a previous plan exists that    | next input of the previous plan
+//        | has served fewer than n consecutive steps         | (the plan is shifted each step)
+//    4   | no usable plan                                    | safe stop: u_m(k-1) moved towards
+//        |                                                   | 0 by at most the du bounds
+//        |                                                   | (scaled to the control period)
 
 #include <memory>
 #include <vector>
