@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "agtrack/model/tracking_error.hpp"
@@ -14,6 +15,22 @@
 
 namespace agtrack {
 namespace {
+
+std::string algorithmName(MpcAlgorithm a) {
+  switch (a) {
+    case MpcAlgorithm::kSlsqp:
+      return "Slsqp";
+    case MpcAlgorithm::kMma:
+      return "Mma";
+    case MpcAlgorithm::kCcsaq:
+      return "Ccsaq";
+    case MpcAlgorithm::kAuglag:
+      return "Auglag";
+    case MpcAlgorithm::kLbfgs:
+      return "Lbfgs";
+  }
+  return "Unknown";
+}
 
 constexpr double kT = 0.02;
 constexpr int kSteps = 1000;  // 20 s
@@ -116,7 +133,8 @@ TEST_P(MpcClosedLoopAlgorithm, ConvergesFromSmallOffsetWithEverySolveSucceeding)
 INSTANTIATE_TEST_SUITE_P(Algorithms, MpcClosedLoopAlgorithm,
                          ::testing::Values(MpcAlgorithm::kSlsqp, MpcAlgorithm::kMma,
                                            MpcAlgorithm::kCcsaq, MpcAlgorithm::kAuglag,
-                                           MpcAlgorithm::kLbfgs));
+                                           MpcAlgorithm::kLbfgs),
+                         [](const auto& param_info) { return algorithmName(param_info.param); });
 
 }  // namespace
 }  // namespace agtrack

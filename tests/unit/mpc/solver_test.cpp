@@ -4,9 +4,26 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace agtrack {
 namespace {
+
+std::string algorithmName(MpcAlgorithm a) {
+  switch (a) {
+    case MpcAlgorithm::kSlsqp:
+      return "Slsqp";
+    case MpcAlgorithm::kMma:
+      return "Mma";
+    case MpcAlgorithm::kCcsaq:
+      return "Ccsaq";
+    case MpcAlgorithm::kAuglag:
+      return "Auglag";
+    case MpcAlgorithm::kLbfgs:
+      return "Lbfgs";
+  }
+  return "Unknown";
+}
 
 // min (x0 - 2)^2 + 10 (x1 - x0^2)^2 s.t. x0 + x1 <= bound, box [-5, 5]^2.
 class SmallNlp final : public NlpCallbacks {
@@ -63,7 +80,8 @@ TEST_P(NloptBackendTest, SolvesConstrainedProblemAndReusesItself) {
 
 INSTANTIATE_TEST_SUITE_P(Algorithms, NloptBackendTest,
                          ::testing::Values(MpcAlgorithm::kSlsqp, MpcAlgorithm::kMma,
-                                           MpcAlgorithm::kCcsaq, MpcAlgorithm::kAuglag));
+                                           MpcAlgorithm::kCcsaq, MpcAlgorithm::kAuglag),
+                         [](const auto& param_info) { return algorithmName(param_info.param); });
 
 TEST(NloptBackend, ReportsMaxEvaluationsWithBestIterate) {
   MpcOptions o;
