@@ -95,6 +95,9 @@ void addRecordedReference(std::vector<OptionDef>& t) {
   t.push_back(positive("reference", "max_gap_s", "2", "largest time step allowed between entries [s]"));
   t.push_back(number("reference", "smoothing_s", "0",
                      "std. deviation of the Gaussian smoothing of recorded positions [s] (0 = none)", 0, 60));
+  t.push_back(number("reference", "stop_speed_mps", "0.02",
+                     "below this speed a recorded or UAV path counts as stopped: the heading is "
+                     "held and w_r = 0 [m/s]", 0));
   t.push_back(boolean("reference", "translate_to_start", "false",
                       "shift a recorded path so it starts at (x0, y0)"));
   t.push_back(boolean("reference", "retime_to_limits", "false",

@@ -31,6 +31,7 @@ std::unique_ptr<SampledReference> buildRecordedReference(const Config& c,
   }
   SampledReferenceOptions so;
   so.smoothing_s = c.getDouble("reference", "smoothing_s");
+  so.stop_speed = c.getDouble("reference", "stop_speed_mps");
   const std::string desc = path.format + " from " + file + " (" +
                            std::to_string(path.samples.size()) + " samples)";
   return std::make_unique<SampledReference>(std::move(path.samples), so, desc);

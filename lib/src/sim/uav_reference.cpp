@@ -84,8 +84,10 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
     if (log.max_tilt_reached_rad > c.getDouble("uav", "max_tilt_deg") * kDegToRad * 1.02) {
       warnings.push_back("the UAV exceeded its tilt limit");
     }
+    SampledReferenceOptions so;
+    so.stop_speed = c.getDouble("reference", "stop_speed_mps");
     return std::make_unique<SampledReference>(
-        log.positions, SampledReferenceOptions{},
+        log.positions, so,
         "quadrotor " + mission.describe() + ", ground projection");
   } catch (const std::invalid_argument& e) {
     throw ConfigError(c.source() + ": " + e.what());

@@ -98,3 +98,29 @@ TEST(SampledReference, RejectsTooFewOrUnorderedSamples) {
 
 }  // namespace
 }  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(SampledReference, ProjectionOfAnAnalyticFlightIsTheAnalyticGroundPath) {
+  // A helix: the circle of the paper's target in x, y while the altitude climbs and oscillates.
+  const CircleReference ground({0, 0, 0}, 0.3, 0.25);
+  std::vector<TimedPosition> flight;
+  for (double t = 0; t <= 40.0 + 1e-9; t += 0.02) {
+    const ReferenceSample g = ground.at(t);
+    flight.push_back({t, g.x, g.y, 1.5 + 0.2 * std::sin(0.7 * t)});
+  }
+  const SampledReference ref(flight, {}, "helix");
+  for (double t = 1.0; t < 39.0; t += 0.37) {
+    const ReferenceSample s = ref.at(t), g = ground.at(t);
+    EXPECT_NEAR(s.x, g.x, 1e-6);
+    EXPECT_NEAR(s.y, g.y, 1e-6);
+    EXPECT_NEAR(wrapAngle(s.theta - g.theta), 0.0, 1e-4);
+    EXPECT_NEAR(s.v, 0.3, 1e-4);
+    EXPECT_NEAR(s.w, 0.25, 1e-3);
+    EXPECT_NEAR(s.z, 1.5 + 0.2 * std::sin(0.7 * t), 1e-5);
+  }
+}
+
+}  // namespace
+}  // namespace agtrack
