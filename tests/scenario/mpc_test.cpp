@@ -41,8 +41,8 @@ TEST(MpcScenario, PaperPolarFormulationLeavesALateralOffset) {
   c.set("metrics.steady_state_start_s=20");
   const RunOutcome run = runScenario(c);
   const StepRecord& last = run.records.back();
-  const double alpha = wrapAngle(std::atan2(last.reference.y - last.pose(1),
-                                            last.reference.x - last.pose(0)) - last.pose(2));
+  const double alpha = wrapAngle(
+      std::atan2(last.reference.y - last.pose(1), last.reference.x - last.pose(0)) - last.pose(2));
   std::printf("paper polar MPC, no disturbance: e_lat %.1f mm, alpha %.3f rad at t = 30 s\n",
               last.error(1) * 1e3, alpha);
   EXPECT_NEAR(std::abs(alpha), M_PI / 2, 0.1);

@@ -26,9 +26,7 @@ HybridController::HybridController(std::unique_ptr<Controller> feedback,
   }
 }
 
-std::string HybridController::name() const {
-  return feedback_->name() + (observer_ ? "+do" : "");
-}
+std::string HybridController::name() const { return feedback_->name() + (observer_ ? "+do" : ""); }
 
 Twist2 HybridController::compute(const ControlContext& ctx, ControlDiagnostics& diag) {
   const Twist2 u_m = feedback_->compute(ctx, diag);
@@ -56,7 +54,8 @@ void HybridController::observe(const ControlContext& ctx, const Twist2& applied,
   if (!observer_) return;
   if (options_.model == ObserverModel::kUnicycle) {
     Eigen::Matrix<double, 3, 2> B;
-    const Pose2 predicted = unicycleStep(ctx.pose, applied, period_, Integration::kEuler, nullptr, &B);
+    const Pose2 predicted =
+        unicycleStep(ctx.pose, applied, period_, Integration::kEuler, nullptr, &B);
     innovation3_ = next_pose - predicted;
     innovation3_(2) = wrapAngle(innovation3_(2));
     H3_.noalias() = B * options_.B_u;

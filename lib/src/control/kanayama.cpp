@@ -4,8 +4,7 @@
 
 namespace agtrack {
 
-Twist2 KanayamaController::compute(const ControlContext& context,
-                                   ControlDiagnostics& diagnostics) {
+Twist2 KanayamaController::compute(const ControlContext& context, ControlDiagnostics& diagnostics) {
   const Pose2& p = context.pose;
   const ReferenceSample& r = context.reference;
   const double c = std::cos(p(2)), s = std::sin(p(2));

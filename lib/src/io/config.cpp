@@ -76,8 +76,7 @@ size_t editDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-void checkRange(double x, const OptionDef& def, const std::string& what,
-                const std::string& text) {
+void checkRange(double x, const OptionDef& def, const std::string& what, const std::string& text) {
   const bool below = def.min_exclusive ? x <= def.min : x < def.min;
   if (below || x > def.max) {
     fail(what, "value '" + text + "' is out of range (expected " + describeExpected(def) + ")");
@@ -192,7 +191,8 @@ Eigen::VectorXd parseVector(const std::string& text, const std::string& what) {
   const auto items = tokens(inner);
   if (items.empty()) fail(what, "'" + text + "' is an empty vector");
   Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
-  for (size_t i = 0; i < items.size(); ++i) v(static_cast<Eigen::Index>(i)) = parseNumber(items[i], what);
+  for (size_t i = 0; i < items.size(); ++i)
+    v(static_cast<Eigen::Index>(i)) = parseNumber(items[i], what);
   return v;
 }
 
@@ -209,7 +209,8 @@ Eigen::MatrixXd parseMatrix(const std::string& text, const std::string& what) {
     if (r.size() != rows.front().size()) fail(what, "'" + text + "' has rows of unequal length");
   }
   Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.front().size());
-  for (size_t i = 0; i < rows.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+  for (size_t i = 0; i < rows.size(); ++i)
+    m.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
   return m;
 }
 

@@ -26,8 +26,9 @@ std::string fmt(double x) {
 const std::vector<std::pair<std::string, std::string>>& sections() {
   static const std::vector<std::pair<std::string, std::string>> kSections = {
       {"simulation", "Closed-loop simulation clock and randomness"},
-      {"robot", "The AMR (differential drive, MRPT CVehicleSimul_DiffDriven): start pose, limits, "
-                "actuator dynamics, odometry noise"},
+      {"robot",
+       "The AMR (differential drive, MRPT CVehicleSimul_DiffDriven): start pose, limits, "
+       "actuator dynamics, odometry noise"},
       {"reference", "The target trajectory (ground projection of the UAV, paper eq. 2)"},
       {"uav", "The simulated quadrotor (reference.type = quadrotor): mission, airframe, wind"},
       {"controller", "Which tracking controller runs"},
@@ -106,7 +107,8 @@ std::string optionsReferenceMarkdown() {
   for (const auto& d : optionDefinitions()) {
     if (d.section != section) {
       section = d.section;
-      o << "\n### [" << section << "]\n\n" << sectionHelp(section) << ".\n\n"
+      o << "\n### [" << section << "]\n\n"
+        << sectionHelp(section) << ".\n\n"
         << "| key | default | expected | meaning |\n|---|---|---|---|\n";
     }
     o << "| `" << d.key << "` | `" << (d.default_value.empty() ? " " : d.default_value) << "` | "

@@ -19,8 +19,8 @@ OptionDef base(const char* s, const char* k, OptionKind kind, const char* def, c
   return d;
 }
 
-OptionDef number(const char* s, const char* k, const char* def, const char* help,
-                 double lo = -kInf, double hi = kInf, bool lo_exclusive = false) {
+OptionDef number(const char* s, const char* k, const char* def, const char* help, double lo = -kInf,
+                 double hi = kInf, bool lo_exclusive = false) {
   OptionDef d = base(s, k, OptionKind::kDouble, def, help);
   d.min = lo;
   d.max = hi;
@@ -92,12 +92,15 @@ void addRecordedReference(std::vector<OptionDef>& t) {
   t.push_back(label);
   t.push_back(number("reference", "text_rate_hz", "0",
                      "sample rate of 'x y phi' text rows [Hz] (0 = rows carry t)", 0));
-  t.push_back(positive("reference", "max_gap_s", "2", "largest time step allowed between entries [s]"));
-  t.push_back(number("reference", "smoothing_s", "0",
-                     "std. deviation of the Gaussian smoothing of recorded positions [s] (0 = none)", 0, 60));
+  t.push_back(
+      positive("reference", "max_gap_s", "2", "largest time step allowed between entries [s]"));
+  t.push_back(number(
+      "reference", "smoothing_s", "0",
+      "std. deviation of the Gaussian smoothing of recorded positions [s] (0 = none)", 0, 60));
   t.push_back(number("reference", "stop_speed_mps", "0.02",
                      "below this speed a recorded or UAV path counts as stopped: the heading is "
-                     "held and w_r = 0 [m/s]", 0));
+                     "held and w_r = 0 [m/s]",
+                     0));
   t.push_back(boolean("reference", "translate_to_start", "false",
                       "shift a recorded path so it starts at (x0, y0)"));
   t.push_back(boolean("reference", "retime_to_limits", "false",
@@ -107,8 +110,8 @@ void addRecordedReference(std::vector<OptionDef>& t) {
 void addBroadcast(std::vector<OptionDef>& t) {
   t.push_back(number("reference", "broadcast_rate_hz", "0",
                      "rate at which the AMR receives the UAV state [Hz] (0 = every step)", 0));
-  t.push_back(number("reference", "broadcast_latency_s", "0",
-                     "age of a received UAV state [s]", 0, 10));
+  t.push_back(
+      number("reference", "broadcast_latency_s", "0", "age of a received UAV state [s]", 0, 10));
   t.push_back(boolean("reference", "extrapolate", "true",
                       "predict a received state forward to the current time (eq. 2)"));
 }
@@ -119,17 +122,20 @@ void addReference(std::vector<OptionDef>& t) {
                      {"circle", "lemniscate", "line", "s_curve", "rawlog", "text", "quadrotor"}));
   t.push_back(number("reference", "x0", "0", "start x [m] (circle, line, s_curve)"));
   t.push_back(number("reference", "y0", "0", "start y [m] (circle, line, s_curve)"));
-  t.push_back(number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)"));
+  t.push_back(
+      number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)"));
   t.push_back(number("reference", "v", "0.08", "speed v_r [m/s] (circle, line; s_curve mean)"));
   t.push_back(number("reference", "w", "0.1", "turn rate w_r [rad/s] (circle)"));
-  t.push_back(positive("reference", "lemniscate_half_width_m", "1.0",
-                       "half width of the figure-8 [m]"));
+  t.push_back(
+      positive("reference", "lemniscate_half_width_m", "1.0", "half width of the figure-8 [m]"));
   t.push_back(positive("reference", "lemniscate_period_s", "60", "time for one figure-8 [s]"));
-  t.push_back(number("reference", "lemniscate_rotation_deg", "0", "rotation of the figure-8 [deg]"));
+  t.push_back(
+      number("reference", "lemniscate_rotation_deg", "0", "rotation of the figure-8 [deg]"));
   t.push_back(number("reference", "lemniscate_center_x", "0", "figure-8 centre x [m]"));
   t.push_back(number("reference", "lemniscate_center_y", "0", "figure-8 centre y [m]"));
   t.push_back(number("reference", "s_curve_dv", "0.05", "speed oscillation amplitude [m/s]", 0));
-  t.push_back(positive("reference", "s_curve_speed_period_s", "20", "speed oscillation period [s]"));
+  t.push_back(
+      positive("reference", "s_curve_speed_period_s", "20", "speed oscillation period [s]"));
   t.push_back(number("reference", "s_curve_amplitude_m", "0.5", "lateral amplitude [m]", 0));
   t.push_back(positive("reference", "s_curve_wavelength_m", "4", "wavelength along the path [m]"));
   addRecordedReference(t);
@@ -201,10 +207,10 @@ void addMpcCost(std::vector<OptionDef>& t) {
 }
 
 void addMpcBounds(std::vector<OptionDef>& t) {
-  t.push_back(vec("mpc", "u_min", "", "lower bound of u_m [m/s rad/s] (empty: -robot limits)", 2,
-                  true));
-  t.push_back(vec("mpc", "u_max", "", "upper bound of u_m [m/s rad/s] (empty: robot limits)", 2,
-                  true));
+  t.push_back(
+      vec("mpc", "u_min", "", "lower bound of u_m [m/s rad/s] (empty: -robot limits)", 2, true));
+  t.push_back(
+      vec("mpc", "u_max", "", "upper bound of u_m [m/s rad/s] (empty: robot limits)", 2, true));
   t.push_back(vec("mpc", "du_min", "[-0.05 -0.2]", "lower bound of du per prediction step", 2));
   t.push_back(vec("mpc", "du_max", "[0.05 0.2]", "upper bound of du per prediction step", 2));
   t.push_back(vec("mpc", "c_min", "[-0.05 -0.05]", "relaxing-factor gain c_min (< 0, eq. 23)", 2));
@@ -233,8 +239,10 @@ void addMpcSolver(std::vector<OptionDef>& t) {
                      "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)",
                      0));
   t.push_back(boolean("mpc", "warm_start", "true", "start from the shifted previous plan"));
-  t.push_back(choice("mpc", "integration", "euler", "unicycle prediction: euler (eq. 1) or "
-                     "exact_arc", {"euler", "exact_arc"}));
+  t.push_back(choice("mpc", "integration", "euler",
+                     "unicycle prediction: euler (eq. 1) or "
+                     "exact_arc",
+                     {"euler", "exact_arc"}));
 }
 
 void addDisturbance(std::vector<OptionDef>& t) {
@@ -264,11 +272,11 @@ void addObserver(std::vector<OptionDef>& t) {
   t.push_back(positive("observer", "measurement_std", "1e-3",
                        "std. deviation of the one-step prediction error (innovation noise)"));
   t.push_back(positive("observer", "initial_std", "1", "prior std. deviation of every zeta entry"));
-  t.push_back(number("observer", "pole_radius", "0.9", "fixed gain: radius of the placed poles",
-                     0, 1, true));
+  t.push_back(number("observer", "pole_radius", "0.9", "fixed gain: radius of the placed poles", 0,
+                     1, true));
   t.push_back(number("observer", "min_abs_cos", "0.2",
-                     "polar feed-forward: below this |cos(alpha)| the e-channel term is dropped",
-                     0, 1, true));
+                     "polar feed-forward: below this |cos(alpha)| the e-channel term is dropped", 0,
+                     1, true));
 }
 
 void addUavMission(std::vector<OptionDef>& t) {
@@ -294,14 +302,14 @@ void addUavMission(std::vector<OptionDef>& t) {
 
 void addUavAirframe(std::vector<OptionDef>& t) {
   t.push_back(positive("uav", "mass_kg", "1.2", "quadrotor mass [kg]"));
-  t.push_back(number("uav", "max_tilt_deg", "25", "tilt limit of the attitude set point [deg]", 1,
-                     80));
+  t.push_back(
+      number("uav", "max_tilt_deg", "25", "tilt limit of the attitude set point [deg]", 1, 80));
   t.push_back(positive("uav", "integration_rate_hz", "500", "RK4 rate of the flight model [Hz]"));
   t.push_back(positive("uav", "output_rate_hz", "50",
                        "rate of the logged flight, the reference samples [Hz] (divides the "
                        "integration rate)"));
-  t.push_back(choice("uav", "yaw", "fixed", "yaw: fixed (0) or face_travel",
-                     {"fixed", "face_travel"}));
+  t.push_back(
+      choice("uav", "yaw", "fixed", "yaw: fixed (0) or face_travel", {"fixed", "face_travel"}));
   t.push_back(vec("uav", "wind_amplitude_n", "[0 0 0]",
                   "harmonic wind force amplitude per axis [N] (eq. 14 style)", 3));
   t.push_back(number("uav", "wind_omega_radps", "0.5", "harmonic wind frequency [rad/s]", 0));

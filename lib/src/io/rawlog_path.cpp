@@ -47,12 +47,12 @@ void addPose(LoadedPath& p, double t, double x, double y, double z, double phi, 
 void takeObservation(const CSerializable::Ptr& obj, size_t entry, Streams& s) {
   if (auto rp = std::dynamic_pointer_cast<mrpt::obs::CObservationRobotPose>(obj)) {
     const auto& m = rp->pose.mean;
-    addPose(s.by_label[rp->sensorLabel], mrpt::Clock::toDouble(rp->timestamp), m.x(), m.y(),
-            m.z(), m.yaw(), entry);
+    addPose(s.by_label[rp->sensorLabel], mrpt::Clock::toDouble(rp->timestamp), m.x(), m.y(), m.z(),
+            m.yaw(), entry);
     s.label_class[rp->sensorLabel] = "CObservationRobotPose";
   } else if (auto odo = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(obj)) {
-    addPose(s.by_label[odo->sensorLabel], mrpt::Clock::toDouble(odo->timestamp),
-            odo->odometry.x(), odo->odometry.y(), 0.0, odo->odometry.phi(), entry);
+    addPose(s.by_label[odo->sensorLabel], mrpt::Clock::toDouble(odo->timestamp), odo->odometry.x(),
+            odo->odometry.y(), 0.0, odo->odometry.phi(), entry);
     s.label_class[odo->sensorLabel] = "CObservationOdometry";
   }
 }
@@ -80,7 +80,8 @@ void takeFrame(const mrpt::obs::CSensoryFrame& sf, Streams& s) {
 
 std::string labelList(const Streams& s) {
   std::string out;
-  for (const auto& [label, cls] : s.label_class) out += (out.empty() ? "" : ", ") + label + " (" + cls + ")";
+  for (const auto& [label, cls] : s.label_class)
+    out += (out.empty() ? "" : ", ") + label + " (" + cls + ")";
   return out.empty() ? "none" : out;
 }
 
@@ -96,10 +97,10 @@ void readAll(const std::string& path, const PathLoadOptions& options, Streams& s
     } catch (const mrpt::serialization::CExceptionEOF&) {
       if (file.getPosition() == start) break;  // clean end between entries
       throw DataError(path + ": rawlog entry " + std::to_string(entry) +
-                               " is truncated (file ends inside it)");
+                      " is truncated (file ends inside it)");
     } catch (const std::exception& e) {
       throw DataError(path + ": rawlog entry " + std::to_string(entry) +
-                               " cannot be read (corrupt or truncated file): " + mrptMessage(e.what()));
+                      " cannot be read (corrupt or truncated file): " + mrptMessage(e.what()));
     }
     if (!obj) continue;
     if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj)) {
@@ -128,7 +129,7 @@ LoadedPath loadRawlogPath(const std::string& path, const PathLoadOptions& option
     for (size_t i = 0; i < out.samples.size(); ++i) {
       if (out.samples[i].t < 0) {
         throw DataError(path + ": rawlog entry " + std::to_string(out.entries[i]) +
-                                 ": odometry action without a timestamp");
+                        ": odometry action without a timestamp");
       }
     }
     out.format = "rawlog SF odometry (composed CActionRobotMovement2D increments)";
@@ -138,7 +139,7 @@ LoadedPath loadRawlogPath(const std::string& path, const PathLoadOptions& option
     const auto it = s.by_label.find(label);
     if (it == s.by_label.end()) {
       throw DataError(path + ": no pose stream with label '" + label +
-                               "'; labels found: " + labelList(s));
+                      "'; labels found: " + labelList(s));
     }
     out = std::move(it->second);
     out.format = "rawlog " + s.label_class[label] + " '" + label + "'";

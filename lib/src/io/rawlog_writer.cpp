@@ -47,8 +47,8 @@ void writeRunRawlog(const std::string& path, const std::vector<StepRecord>& reco
       odo->timestamp = mrpt::Clock::fromDouble(stamp(r.t));
       odo->odometry = mrpt::poses::CPose2D(r.odometry(0), r.odometry(1), r.odometry(2));
       odo->hasVelocities = true;
-      odo->velocityLocal = mrpt::math::TTwist2D(r.odometry_velocity(0), 0.0,
-                                                r.odometry_velocity(1));
+      odo->velocityLocal =
+          mrpt::math::TTwist2D(r.odometry_velocity(0), 0.0, r.odometry_velocity(1));
       out << *odo;
       out << *poseObservation(kGroundTruthLabel, r.t, r.pose(0), r.pose(1), 0.0, r.pose(2));
       out << *poseObservation(kUavLabel, r.t, r.reference.x, r.reference.y, r.reference.z,

@@ -30,8 +30,7 @@ std::vector<CsvColumn> buildColumns() {
       col("v", "applied linear velocity command [m/s]", [](R r) { return r.applied(0); }),
       col("w", "applied angular velocity command [rad/s]", [](R r) { return r.applied(1); }),
       col("v_cmd", "controller output before saturation [m/s]", [](R r) { return r.command(0); }),
-      col("w_cmd", "controller output before saturation [rad/s]",
-          [](R r) { return r.command(1); }),
+      col("w_cmd", "controller output before saturation [rad/s]", [](R r) { return r.command(1); }),
       col("saturated", "1 when the command hit v_max or w_max", [](R r) { return r.saturated; }),
       col("e_long", "longitudinal error, reference frame [m]", [](R r) { return r.error(0); }),
       col("e_lat", "lateral error, reference frame [m]", [](R r) { return r.error(1); }),
@@ -54,7 +53,8 @@ std::vector<CsvColumn> buildColumns() {
       col("theta_meas", "measured heading [rad]", [](R r) { return r.measured(2); }),
       col("ff_guarded", "1 when the polar feed-forward dropped its e term",
           [](R r) { return r.diagnostics.feedforward_guarded; }),
-      col("u_m_v", "feedback part u_m, linear [m/s]", [](R r) { return r.diagnostics.u_feedback(0); }),
+      col("u_m_v", "feedback part u_m, linear [m/s]",
+          [](R r) { return r.diagnostics.u_feedback(0); }),
       col("u_m_w", "feedback part u_m, angular [rad/s]",
           [](R r) { return r.diagnostics.u_feedback(1); }),
       col("u_d_v", "feed-forward u_d, linear [m/s] (u = u_m - u_d)",
@@ -67,7 +67,8 @@ std::vector<CsvColumn> buildColumns() {
           [](R r) { return r.diagnostics.solver_status; }),
       col("iterations", "solver evaluations", [](R r) { return r.diagnostics.iterations; }),
       col("cost", "optimal MPC cost", [](R r) { return r.diagnostics.cost; }),
-      col("slack_v", "relaxing factor gamma(k|k), linear", [](R r) { return r.diagnostics.slack(0); }),
+      col("slack_v", "relaxing factor gamma(k|k), linear",
+          [](R r) { return r.diagnostics.slack(0); }),
       col("slack_w", "relaxing factor gamma(k|k), angular",
           [](R r) { return r.diagnostics.slack(1); }),
       col("fallback", "fallback rung taken (0 = none)",
@@ -132,8 +133,7 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 }
 
 void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& records,
-                     const Metrics& metrics, const std::string& effective_ini,
-                     bool write_rawlog) {
+                     const Metrics& metrics, const std::string& effective_ini, bool write_rawlog) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create output folder: " + ec.message());

@@ -36,12 +36,11 @@ void checkPathSamples(LoadedPath& path, const std::string& source, double max_ga
   std::vector<size_t> entries;
   kept.reserve(s.size());
   for (size_t i = 0; i < s.size(); ++i) {
-    const std::string entry =
-        std::string(entry_word) + " " + std::to_string(i < path.entries.size() ? path.entries[i] : i);
+    const std::string entry = std::string(entry_word) + " " +
+                              std::to_string(i < path.entries.size() ? path.entries[i] : i);
     const bool finite = std::isfinite(s[i].t) && std::isfinite(s[i].x) && std::isfinite(s[i].y);
     if (!finite) {
-      throw DataError(source + ": " + entry +
-                               " has a non-finite time or position");
+      throw DataError(source + ": " + entry + " has a non-finite time or position");
     }
     if (!kept.empty()) {
       const double dt = s[i].t - kept.back().t;
@@ -51,13 +50,12 @@ void checkPathSamples(LoadedPath& path, const std::string& source, double max_ga
         continue;
       }
       if (dt < 0.0) {
-        throw DataError(source + ": " + entry +
-                                 " goes back in time by " + std::to_string(-dt) + " s");
+        throw DataError(source + ": " + entry + " goes back in time by " + std::to_string(-dt) +
+                        " s");
       }
       if (dt > max_gap_s) {
-        throw DataError(source + ": gap of " + std::to_string(dt) + " s before " +
-                                 entry + " exceeds max_gap_s = " +
-                                 std::to_string(max_gap_s));
+        throw DataError(source + ": gap of " + std::to_string(dt) + " s before " + entry +
+                        " exceeds max_gap_s = " + std::to_string(max_gap_s));
       }
     }
     kept.push_back(s[i]);
@@ -85,7 +83,7 @@ LoadedPath loadTextPath(const std::string& path, const PathLoadOptions& options)
     if (columns == 0) columns = static_cast<int>(v.size());
     if (static_cast<int>(v.size()) != columns || (columns != 3 && columns != 4)) {
       throw DataError(where + ": expected 4 columns 't x y phi' (or 3 'x y phi'), got " +
-                               std::to_string(v.size()));
+                      std::to_string(v.size()));
     }
     if (columns == 3 && options.text_rate_hz <= 0) {
       throw DataError(where + ": rows 'x y phi' have no time; set reference.text_rate_hz");

@@ -107,7 +107,8 @@ void addSolverMetrics(const std::vector<StepRecord>& records, Metrics& m) {
   }
   std::sort(times.begin(), times.end());
   auto pct = [&](double q) {
-    return times.empty() ? 0.0 : times[std::min(times.size() - 1, static_cast<size_t>(q * times.size()))];
+    return times.empty() ? 0.0
+                         : times[std::min(times.size() - 1, static_cast<size_t>(q * times.size()))];
   };
   m.add("solve_time_median_s", pct(0.5));
   m.add("solve_time_p99_s", pct(0.99));

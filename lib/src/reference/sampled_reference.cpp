@@ -48,16 +48,14 @@ std::string FeasibilityReport::summary() const {
     o << "feasible (" << samples << " samples)";
     return o.str();
   }
-  o << "infeasible: " << speed_violations << " samples over v_max (peak " << peak_speed
-    << " m/s), " << turn_violations << " over w_max (peak " << peak_turn_rate << " rad/s), "
-    << accel_violations << " over a_max (peak " << peak_accel << " m/s^2); first at t = "
-    << first_violation_t << " s";
+  o << "infeasible: " << speed_violations << " samples over v_max (peak " << peak_speed << " m/s), "
+    << turn_violations << " over w_max (peak " << peak_turn_rate << " rad/s), " << accel_violations
+    << " over a_max (peak " << peak_accel << " m/s^2); first at t = " << first_violation_t << " s";
   return o.str();
 }
 
 SampledReference::SampledReference(std::vector<TimedPosition> samples,
-                                   const SampledReferenceOptions& options,
-                                   std::string description)
+                                   const SampledReferenceOptions& options, std::string description)
     : options_(options), description_(std::move(description)) {
   if (samples.size() < 2) {
     throw std::invalid_argument(description_ + ": a recorded reference needs at least 2 samples");
@@ -108,17 +106,19 @@ void SampledReference::evaluate(double t, Eigen::Vector3d& p, Eigen::Vector3d& d
   const double tc = std::clamp(t, knots_.front().t, knots_.back().t);
   auto it = std::upper_bound(knots_.begin(), knots_.end(), tc,
                              [](double v, const Knot& k) { return v < k.t; });
-  const size_t i = std::min<size_t>(std::max<ptrdiff_t>(it - knots_.begin() - 1, 0),
-                                    knots_.size() - 2);
+  const size_t i =
+      std::min<size_t>(std::max<ptrdiff_t>(it - knots_.begin() - 1, 0), knots_.size() - 2);
   const Knot &k0 = knots_[i], &k1 = knots_[i + 1];
   const double h = k1.t - k0.t, s = (tc - k0.t) / h;
   const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
   const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
   p = h00 * k0.p + h10 * h * k0.dp + h01 * k1.p + h11 * h * k1.dp;
   dp = ((6 * s * s - 6 * s) * k0.p + (3 * s * s - 4 * s + 1) * h * k0.dp +
-        (-6 * s * s + 6 * s) * k1.p + (3 * s * s - 2 * s) * h * k1.dp) / h;
+        (-6 * s * s + 6 * s) * k1.p + (3 * s * s - 2 * s) * h * k1.dp) /
+       h;
   ddp = ((12 * s - 6) * k0.p + (6 * s - 4) * h * k0.dp + (-12 * s + 6) * k1.p +
-         (6 * s - 2) * h * k1.dp) / (h * h);
+         (6 * s - 2) * h * k1.dp) /
+        (h * h);
   if (t < knots_.front().t || t > knots_.back().t) {
     dp.setZero();  // before the start / after the end the target stands still
     ddp.setZero();

@@ -1,8 +1,8 @@
 // Reading [disturbance] and [observer] from a Config.
 #include <string>
 
-#include "agtrack/sim/scenario.hpp"
 #include "../io/options_table.hpp"
+#include "agtrack/sim/scenario.hpp"
 
 namespace agtrack {
 
@@ -20,8 +20,9 @@ HarmonicBlock blockFromConfig(const Config& c, int i, double T) {
                                     ? Eigen::Vector2d(c.getVector("disturbance", "zeta0_" + n))
                                     : Eigen::Vector2d(0.05, 0.0);
   if (has_f) {
-    const double decay =
-        c.isSet("disturbance", "decay_per_s_" + n) ? c.getDouble("disturbance", "decay_per_s_" + n) : 0.0;
+    const double decay = c.isSet("disturbance", "decay_per_s_" + n)
+                             ? c.getDouble("disturbance", "decay_per_s_" + n)
+                             : 0.0;
     return harmonicFromFrequency(c.getDouble("disturbance", "freq_radps_" + n), decay, T,
                                  m.transpose(), zeta0);
   }
@@ -46,7 +47,7 @@ DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
   DisturbanceOptions d;
   d.enabled = c.getBool("disturbance", "enabled");
   d.channel = c.getString("disturbance", "channel") == "velocity" ? DisturbanceChannel::kVelocity
-                                                                 : DisturbanceChannel::kErrorState;
+                                                                  : DisturbanceChannel::kErrorState;
   d.B_u = c.getVector("disturbance", "b_u");
   d.allow_unstable = c.getBool("disturbance", "allow_unstable");
   d.pose_noise_xy_m = c.getDouble("disturbance", "pose_noise_xy_m");
@@ -56,7 +57,8 @@ DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
     if (blockMentioned(c, i)) d.blocks.push_back(blockFromConfig(c, i, T));
   }
   if (d.enabled && d.blocks.empty()) {
-    throw ConfigError(c.source() + " [disturbance] enabled = true but no block is defined "
+    throw ConfigError(c.source() +
+                      " [disturbance] enabled = true but no block is defined "
                       "(z1/m1 or freq_radps_1/m1, ...)");
   }
   try {
@@ -71,7 +73,8 @@ std::optional<HarmonicObserver> observerFromConfig(const Config& c, const Distur
                                                    int output_dim) {
   if (!c.getBool("observer", "enabled")) return std::nullopt;
   if (d.blocks.empty()) {
-    throw ConfigError(c.source() + " [observer] enabled = true needs the disturbance blocks "
+    throw ConfigError(c.source() +
+                      " [observer] enabled = true needs the disturbance blocks "
                       "(the observer's exosystem model) in [disturbance]");
   }
   ObserverOptions o;

@@ -44,12 +44,12 @@ MpcOptions mpcOptionsFromConfig(const Config& c) {
   o.formulation = pick<MpcFormulation>(
       c.getString(get, "formulation"),
       {{"reduced", MpcFormulation::kReduced}, {"literal", MpcFormulation::kLiteral}});
-  o.algorithm = pick<MpcAlgorithm>(c.getString(get, "algorithm"),
-                                   {{"slsqp", MpcAlgorithm::kSlsqp},
-                                    {"mma", MpcAlgorithm::kMma},
-                                    {"ccsaq", MpcAlgorithm::kCcsaq},
-                                    {"auglag", MpcAlgorithm::kAuglag},
-                                    {"lbfgs", MpcAlgorithm::kLbfgs}});
+  o.algorithm =
+      pick<MpcAlgorithm>(c.getString(get, "algorithm"), {{"slsqp", MpcAlgorithm::kSlsqp},
+                                                         {"mma", MpcAlgorithm::kMma},
+                                                         {"ccsaq", MpcAlgorithm::kCcsaq},
+                                                         {"auglag", MpcAlgorithm::kAuglag},
+                                                         {"lbfgs", MpcAlgorithm::kLbfgs}});
   o.precondition = c.getBool(get, "precondition");
   o.gradient = pick<MpcGradient>(c.getString(get, "gradient"),
                                  {{"analytic", MpcGradient::kAnalytic},
@@ -59,9 +59,9 @@ MpcOptions mpcOptionsFromConfig(const Config& c) {
   o.max_evaluations = c.getInt(get, "max_evaluations");
   o.max_solve_time_s = c.getDouble(get, "max_solve_time_s");
   o.warm_start = c.getBool(get, "warm_start");
-  o.integration = pick<Integration>(
-      c.getString(get, "integration"),
-      {{"euler", Integration::kEuler}, {"exact_arc", Integration::kExactArc}});
+  o.integration =
+      pick<Integration>(c.getString(get, "integration"),
+                        {{"euler", Integration::kEuler}, {"exact_arc", Integration::kExactArc}});
   try {
     o.validate(c.getDouble("simulation", "period_s"));
   } catch (const std::invalid_argument& e) {
@@ -71,8 +71,8 @@ MpcOptions mpcOptionsFromConfig(const Config& c) {
 }
 
 std::unique_ptr<Controller> buildMpcController(const Config& c) {
-  const PreviewMode preview = c.getString("mpc", "preview") == "full" ? PreviewMode::kFull
-                                                                      : PreviewMode::kConstantTwist;
+  const PreviewMode preview =
+      c.getString("mpc", "preview") == "full" ? PreviewMode::kFull : PreviewMode::kConstantTwist;
   return std::make_unique<MpcController>(mpcOptionsFromConfig(c),
                                          c.getDouble("simulation", "period_s"), preview);
 }

@@ -15,7 +15,8 @@ namespace {
 constexpr double kSubstep = 500e-6;
 
 void requireFinite(double x, const char* name) {
-  if (!std::isfinite(x)) throw std::invalid_argument(std::string("robot.") + name + " must be finite");
+  if (!std::isfinite(x))
+    throw std::invalid_argument(std::string("robot.") + name + " must be finite");
 }
 }  // namespace
 
@@ -93,8 +94,10 @@ void DiffDrivePlant::addSlipNoise() {
   // mean bias * T and standard deviation std * sqrt(T), independent of MRPT's substep.
   const double sq = std::sqrt(period_);
   const mrpt::math::TPose2D p = impl_->sim.getCurrentGTPose();
-  const double dx = options_.xy_bias_mps * period_ + options_.xy_std_m_per_sqrt_s * sq * normal_(rng_);
-  const double dy = options_.xy_bias_mps * period_ + options_.xy_std_m_per_sqrt_s * sq * normal_(rng_);
+  const double dx =
+      options_.xy_bias_mps * period_ + options_.xy_std_m_per_sqrt_s * sq * normal_(rng_);
+  const double dy =
+      options_.xy_bias_mps * period_ + options_.xy_std_m_per_sqrt_s * sq * normal_(rng_);
   const double dphi =
       options_.phi_bias_radps * period_ + options_.phi_std_rad_per_sqrt_s * sq * normal_(rng_);
   impl_->sim.setCurrentGTPose(mrpt::math::TPose2D(p.x + dx, p.y + dy, p.phi + dphi));

@@ -6,7 +6,7 @@
 namespace agtrack {
 
 std::unique_ptr<SampledReference> buildRecordedReference(const Config& c,
-                                                        std::vector<std::string>& warnings) {
+                                                         std::vector<std::string>& warnings) {
   const std::string type = c.getString("reference", "type");
   const std::string file = c.getPath("reference", "file");
   if (file.empty()) {
@@ -32,8 +32,8 @@ std::unique_ptr<SampledReference> buildRecordedReference(const Config& c,
   SampledReferenceOptions so;
   so.smoothing_s = c.getDouble("reference", "smoothing_s");
   so.stop_speed = c.getDouble("reference", "stop_speed_mps");
-  const std::string desc = path.format + " from " + file + " (" +
-                           std::to_string(path.samples.size()) + " samples)";
+  const std::string desc =
+      path.format + " from " + file + " (" + std::to_string(path.samples.size()) + " samples)";
   return std::make_unique<SampledReference>(std::move(path.samples), so, desc);
 }
 

@@ -27,7 +27,8 @@ std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::stri
   const double v = c.getDouble("reference", "v");
   if (type == "circle") {
     if (c.getDouble("reference", "w") == 0.0) {
-      throw ConfigError(c.source() + " [reference] w = 0: a circle needs a non-zero turn rate "
+      throw ConfigError(c.source() +
+                        " [reference] w = 0: a circle needs a non-zero turn rate "
                         "(use type = line for a straight path)");
     }
     return std::make_unique<CircleReference>(start, v, c.getDouble("reference", "w"));
@@ -44,9 +45,9 @@ std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::stri
   // s_curve: the speed must stay positive, or the heading of eq. 2 is undefined.
   const double dv = c.getDouble("reference", "s_curve_dv");
   if (!(v > dv)) {
-    throw ConfigError(c.source() + " [reference] s_curve needs v > s_curve_dv (v = " +
-                      std::to_string(v) + ", s_curve_dv = " + std::to_string(dv) +
-                      "): the speed must stay positive");
+    throw ConfigError(c.source() +
+                      " [reference] s_curve needs v > s_curve_dv (v = " + std::to_string(v) +
+                      ", s_curve_dv = " + std::to_string(dv) + "): the speed must stay positive");
   }
   return std::make_unique<SCurveReference>(start, v, dv,
                                            c.getDouble("reference", "s_curve_speed_period_s"),
@@ -93,7 +94,8 @@ void checkRecordedFeasibility(const Config& c, SampledReference& ref, Scenario& 
   FeasibilityReport r = ref.checkFeasibility(v_max, w_max, a_max, dt);
   if (!r.feasible() && c.getBool("reference", "retime_to_limits")) {
     const double factor = std::max({1.0, r.peak_speed / v_max, r.peak_turn_rate / w_max,
-                                    std::sqrt(r.peak_accel / a_max)}) * 1.01;
+                                    std::sqrt(r.peak_accel / a_max)}) *
+                          1.01;
     ref.retime(factor);
     s.warnings.push_back("reference " + r.summary() + "; slowed down by a factor " +
                          std::to_string(factor) + " (reference.retime_to_limits)");
@@ -182,7 +184,8 @@ RunOutcome runScenario(const Config& config, const std::function<void(double)>& 
   addDisturbanceMetrics(out.records, s.steady_state_start_s, out.metrics);
   if (config.getBool("metrics", "compare_without_compensation")) {
     if (!config.getBool("observer", "enabled")) {
-      throw ConfigError(config.source() + " [metrics] compare_without_compensation needs "
+      throw ConfigError(config.source() +
+                        " [metrics] compare_without_compensation needs "
                         "[observer] enabled = true");
     }
     Config off = config;

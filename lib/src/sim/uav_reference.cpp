@@ -71,7 +71,7 @@ FlightOptions flightOptionsFromConfig(const Config& c, double duration_s) {
 }  // namespace
 
 std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
-                                                         std::vector<std::string>& warnings) {
+                                                          std::vector<std::string>& warnings) {
   try {
     const Mission mission = missionFromConfig(c);
     // Fly past the end of the run so the MPC preview (up to a few seconds) stays defined.
@@ -87,8 +87,7 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
     SampledReferenceOptions so;
     so.stop_speed = c.getDouble("reference", "stop_speed_mps");
     return std::make_unique<SampledReference>(
-        log.positions, so,
-        "quadrotor " + mission.describe() + ", ground projection");
+        log.positions, so, "quadrotor " + mission.describe() + ", ground projection");
   } catch (const std::invalid_argument& e) {
     throw ConfigError(c.source() + ": " + e.what());
   }

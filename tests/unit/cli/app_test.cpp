@@ -52,8 +52,7 @@ TEST(App, RuntimeFailureExitsWith1) {
   const fs::path blocker = fs::temp_directory_path() / "agtrack_app_blocker";
   { std::ofstream(blocker.string()) << "x"; }
   const Result r = run({"run", "--quiet", "--set", "simulation.duration_s=0.1", "--set",
-                        "metrics.steady_state_start_s=0", "--out",
-                        (blocker / "out").string()});
+                        "metrics.steady_state_start_s=0", "--out", (blocker / "out").string()});
   EXPECT_EQ(r.code, kExitRuntime);
   EXPECT_NE(r.err.find("agtrack_app_blocker"), std::string::npos) << r.err;
   fs::remove(blocker);
@@ -67,8 +66,7 @@ TEST(App, RunWritesResultsAndIsDeterministic) {
     const Result r = run({"run", "--quiet", "--set", "simulation.duration_s=2", "--set",
                           "metrics.steady_state_start_s=1", "--set", "robot.odometry_noise=true",
                           "--set", "disturbance.pose_noise_xy_m=0.001", "--set",
-                          "output.record_timing=false",
-                          "--out", d.string()});
+                          "output.record_timing=false", "--out", d.string()});
     ASSERT_EQ(r.code, kExitOk) << r.err;
   }
   auto read = [](const fs::path& p) {

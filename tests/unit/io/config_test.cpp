@@ -2,14 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "agtrack/io/options.hpp"
 #include "agtrack/sim/scenario.hpp"
-
-#include <cmath>
 
 namespace agtrack {
 namespace {
@@ -23,8 +22,8 @@ void expectConfigError(F&& f, std::initializer_list<const char*> fragments) {
   } catch (const ConfigError& e) {
     const std::string msg = e.what();
     for (const char* frag : fragments) {
-      EXPECT_NE(msg.find(frag), std::string::npos) << "message '" << msg << "' lacks '" << frag
-                                                   << "'";
+      EXPECT_NE(msg.find(frag), std::string::npos)
+          << "message '" << msg << "' lacks '" << frag << "'";
     }
   }
 }
@@ -43,8 +42,7 @@ TEST(Config, EmbeddedDefaultLoadsAndMatchesTheShippedFile) {
 
 TEST(Config, EveryShippedConfigLoads) {
   for (const char* name : {"default.ini", "paper_circle.ini"}) {
-    EXPECT_NO_THROW(Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/" + name))
-        << name;
+    EXPECT_NO_THROW(Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/" + name)) << name;
   }
 }
 
@@ -180,22 +178,30 @@ TEST(DisturbanceConfig, FrequencyBlocksConvertWithThePeriod) {
 }
 
 TEST(DisturbanceConfig, BadBlocksAreClearErrors) {
-  expectConfigError([] { disturbanceFromConfig(withDisturbance("z1 = [1.01 0; 0 1.01]\nm1 = [1 0]\n"), 0.02); },
-                    {"d.ini", "block 1", "spectral radius", "allow_unstable"});
+  expectConfigError(
+      [] { disturbanceFromConfig(withDisturbance("z1 = [1.01 0; 0 1.01]\nm1 = [1 0]\n"), 0.02); },
+      {"d.ini", "block 1", "spectral radius", "allow_unstable"});
   expectConfigError([] { disturbanceFromConfig(withDisturbance("z1 = [1 0; 0 1]\n"), 0.02); },
                     {"block 1", "m1 is missing"});
-  expectConfigError([] {
-    disturbanceFromConfig(withDisturbance("z1 = [1 0; 0 1]\nfreq_radps_1 = 1\nm1 = [1 1]\n"), 0.02);
-  }, {"either z1 or freq_radps_1"});
-  expectConfigError([] { disturbanceFromConfig(withDisturbance(""), 0.02); }, {"no block is defined"});
-  expectConfigError([] { withDisturbance("z1 = [1 0 0; 0 1 0]\n"); }, {"z1", "is 2x3, expected a 2x2"});
+  expectConfigError(
+      [] {
+        disturbanceFromConfig(withDisturbance("z1 = [1 0; 0 1]\nfreq_radps_1 = 1\nm1 = [1 1]\n"),
+                              0.02);
+      },
+      {"either z1 or freq_radps_1"});
+  expectConfigError([] { disturbanceFromConfig(withDisturbance(""), 0.02); },
+                    {"no block is defined"});
+  expectConfigError([] { withDisturbance("z1 = [1 0 0; 0 1 0]\n"); },
+                    {"z1", "is 2x3, expected a 2x2"});
 }
 
 TEST(DisturbanceConfig, UnobservableObserverModelIsRefused) {
   Config c = withDisturbance(
-      "freq_radps_1 = 1.0\nm1 = [1 0]\nfreq_radps_2 = 1.0\nm2 = [0 1]\n[observer]\nenabled = true\n");
+      "freq_radps_1 = 1.0\nm1 = [1 0]\nfreq_radps_2 = 1.0\nm2 = [0 1]\n[observer]\nenabled = "
+      "true\n");
   const DisturbanceOptions d = disturbanceFromConfig(c, 0.02);
-  expectConfigError([&] { observerFromConfig(c, d, 3); }, {"d.ini", "blocks 1 and 2", "same frequency"});
+  expectConfigError([&] { observerFromConfig(c, d, 3); },
+                    {"d.ini", "blocks 1 and 2", "same frequency"});
 }
 
 TEST(DisturbanceConfig, ErrorStateChannelWithTheUnicycleObserverIsRefused) {

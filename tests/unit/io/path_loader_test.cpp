@@ -85,13 +85,11 @@ TEST(TextPath, RowsWithoutTimeUseTheGivenRate) {
 TEST(TextPath, MalformedInputsAreErrorsNamingTheLine) {
   EXPECT_NE(errorOf([&] { loadTextPath(tempFile("empty.txt", ""), {}); }).find("no path samples"),
             std::string::npos);
-  const std::string nan = errorOf([&] {
-    loadTextPath(tempFile("nan.txt", "0 0 0 0\n0.1 nan 0 0\n"), {});
-  });
+  const std::string nan =
+      errorOf([&] { loadTextPath(tempFile("nan.txt", "0 0 0 0\n0.1 nan 0 0\n"), {}); });
   EXPECT_NE(nan.find("agtrack_path_nan.txt:2"), std::string::npos) << nan;
-  const std::string back = errorOf([&] {
-    loadTextPath(tempFile("back.txt", "0 0 0 0\n1 1 0 0\n0.5 2 0 0\n"), {});
-  });
+  const std::string back =
+      errorOf([&] { loadTextPath(tempFile("back.txt", "0 0 0 0\n1 1 0 0\n0.5 2 0 0\n"), {}); });
   EXPECT_NE(back.find("line 3 goes back in time"), std::string::npos) << back;
   const std::string cols =
       errorOf([&] { loadTextPath(tempFile("cols.txt", "0 0 0 0\n1 1 0\n"), {}); });

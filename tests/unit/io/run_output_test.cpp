@@ -90,7 +90,8 @@ TEST(RunOutput, WritesEveryFileAndNoStagingLeftovers) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   for (const auto& e : fs::directory_iterator(dir)) {
-    EXPECT_EQ(e.path().extension(), e.path().extension() == ".tmp" ? ".none" : e.path().extension());
+    EXPECT_EQ(e.path().extension(),
+              e.path().extension() == ".tmp" ? ".none" : e.path().extension());
   }
   EXPECT_EQ(slurp(dir / "metrics.json"), "{\n  \"x\": 1\n}\n");
 }

@@ -32,16 +32,16 @@ TEST_P(UnicycleJacobian, MatchesCentralDifferencesOnRandomInputs) {
       Pose2 xp = x, xm = x;
       xp(i) += h;
       xm(i) -= h;
-      const Pose2 col = (unicycleStep(xp, u, dt, GetParam()) - unicycleStep(xm, u, dt, GetParam())) /
-                        (2 * h);
+      const Pose2 col =
+          (unicycleStep(xp, u, dt, GetParam()) - unicycleStep(xm, u, dt, GetParam())) / (2 * h);
       EXPECT_LT((col - A.col(i)).norm(), 1e-7) << "A column " << i << " trial " << trial;
     }
     for (int i = 0; i < 2; ++i) {
       Twist2 up = u, um = u;
       up(i) += h;
       um(i) -= h;
-      const Pose2 col = (unicycleStep(x, up, dt, GetParam()) - unicycleStep(x, um, dt, GetParam())) /
-                        (2 * h);
+      const Pose2 col =
+          (unicycleStep(x, up, dt, GetParam()) - unicycleStep(x, um, dt, GetParam())) / (2 * h);
       EXPECT_LT((col - B.col(i)).norm(), 1e-7) << "B column " << i << " trial " << trial;
     }
   }
@@ -96,8 +96,7 @@ TEST(ReferenceFrameError, JacobianMatchesCentralDifferences) {
     Pose2 p = robot, m = robot;
     p(i) += 1e-6;
     m(i) -= 1e-6;
-    const Eigen::Vector3d col =
-        (referenceFrameError(p, ref) - referenceFrameError(m, ref)) / 2e-6;
+    const Eigen::Vector3d col = (referenceFrameError(p, ref) - referenceFrameError(m, ref)) / 2e-6;
     EXPECT_LT((col - J.col(i)).norm(), 1e-8);
   }
 }

@@ -28,7 +28,8 @@ TEST(SampledReference, ReintegratingTheTwistReproducesThePath) {
   const SampledReference ref(sampleCircle(0.1, 30, 0.02, 1), {}, "circle samples");
   Pose2 x = ref.at(0).pose();
   const double dt = 0.005;
-  for (double t = 0; t < 20; t += dt) x = unicycleStep(x, ref.at(t).twist(), dt, Integration::kExactArc);
+  for (double t = 0; t < 20; t += dt)
+    x = unicycleStep(x, ref.at(t).twist(), dt, Integration::kExactArc);
   const ReferenceSample end = ref.at(20.0);
   EXPECT_LT(std::hypot(x(0) - end.x, x(1) - end.y), 0.02);
 }
@@ -43,8 +44,8 @@ TEST(SampledReference, RecoversSpeedTurnRateAndRemapsTimeToZero) {
 }
 
 TEST(SampledReference, HoldsTheHeadingWhileStopped) {
-  std::vector<TimedPosition> p = {{0, 0, 0, 0}, {1, 1, 1, 0}, {2, 2, 2, 0}, {3, 2, 2, 0},
-                                  {4, 2, 2, 0}, {5, 2, 2, 0}};
+  std::vector<TimedPosition> p = {{0, 0, 0, 0}, {1, 1, 1, 0}, {2, 2, 2, 0},
+                                  {3, 2, 2, 0}, {4, 2, 2, 0}, {5, 2, 2, 0}};
   const SampledReference ref(p, {}, "stop");
   const ReferenceSample s = ref.at(4.5);
   EXPECT_NEAR(s.v, 0.0, 1e-12);

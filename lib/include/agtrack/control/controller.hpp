@@ -11,26 +11,26 @@ namespace agtrack {
 
 /// What a controller sees at step k. References are valid for the duration of the call.
 struct ControlContext {
-  int k = 0;                         ///< step index
-  double t = 0.0;                    ///< time of step k [s]
-  double period = 0.02;              ///< control period T [s]
-  Pose2 pose = Pose2::Zero();        ///< measured AMR pose (heading wrapped)
-  ReferenceSample reference;         ///< the reference at t, as received
+  int k = 0;                                  ///< step index
+  double t = 0.0;                             ///< time of step k [s]
+  double period = 0.02;                       ///< control period T [s]
+  Pose2 pose = Pose2::Zero();                 ///< measured AMR pose (heading wrapped)
+  ReferenceSample reference;                  ///< the reference at t, as received
   const Reference* preview_source = nullptr;  ///< for a full preview; null = current state only
   Twist2 last_command = Twist2::Zero();       ///< command applied at step k-1
 };
 
 /// Per-step diagnostics every controller fills (zeros where a field does not apply).
 struct ControlDiagnostics {
-  Twist2 u_feedback = Twist2::Zero();      ///< u_m: the feedback part
-  Twist2 u_feedforward = Twist2::Zero();   ///< u_d: the disturbance compensation (u = u_m - u_d)
-  double d_hat = 0.0;                      ///< disturbance estimate
+  Twist2 u_feedback = Twist2::Zero();     ///< u_m: the feedback part
+  Twist2 u_feedforward = Twist2::Zero();  ///< u_d: the disturbance compensation (u = u_m - u_d)
+  double d_hat = 0.0;                     ///< disturbance estimate
   double solve_time_s = 0.0;
   int solver_status = 0;  ///< 0 = ok / not applicable; see mpc/solver.hpp for the codes
   int iterations = 0;
   double cost = 0.0;
-  Twist2 slack = Twist2::Zero();  ///< relaxing factor gamma(k|k)
-  int fallback_rung = 0;          ///< 0 = none
+  Twist2 slack = Twist2::Zero();     ///< relaxing factor gamma(k|k)
+  int fallback_rung = 0;             ///< 0 = none
   bool feedforward_guarded = false;  ///< polar feed-forward dropped its e term (|cos alpha| small)
 };
 

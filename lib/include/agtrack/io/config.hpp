@@ -54,9 +54,9 @@ class Config {
   const std::string& raw(const std::string& section, const std::string& key) const;
 
   std::string source_;
-  std::string base_dir_;  // folder of the config file ("" for text)
+  std::string base_dir_;                        // folder of the config file ("" for text)
   std::vector<std::string> from_command_line_;  // "section.key" set by --set
-  std::map<std::string, std::string> values_;  // "section.key" (lower case) -> raw text
+  std::map<std::string, std::string> values_;   // "section.key" (lower case) -> raw text
   std::vector<std::string> overrides_;
 };
 

@@ -10,8 +10,8 @@ namespace agtrack {
 ReferenceSample extrapolateConstantTwist(const ReferenceSample& s, double dt);
 
 struct BroadcastOptions {
-  double rate_hz = 0.0;    ///< messages per second; 0 = the AMR sees the reference every step
-  double latency_s = 0.0;  ///< age of a message when it arrives [s]
+  double rate_hz = 0.0;     ///< messages per second; 0 = the AMR sees the reference every step
+  double latency_s = 0.0;   ///< age of a message when it arrives [s]
   bool extrapolate = true;  ///< predict the received state forward to the current time (eq. 2)
 };
 

@@ -100,8 +100,8 @@ class LemniscateReference final : public ParametricReference {
 /// with arc-parameter s(t) = v0 t + (dv / W)(1 - cos(W t)), so the speed oscillates around v0.
 class SCurveReference final : public ParametricReference {
  public:
-  SCurveReference(const Pose2& start, double v0, double dv, double speed_period_s,
-                  double amplitude, double wavelength);
+  SCurveReference(const Pose2& start, double v0, double dv, double speed_period_s, double amplitude,
+                  double wavelength);
   std::string describe() const override;
 
  protected:

@@ -27,10 +27,10 @@ struct SampledReferenceOptions {
 
 /// Where the reference asks more than the robot can do (speed, turn rate, acceleration).
 struct FeasibilityReport {
-  int samples = 0;            ///< samples checked
-  int speed_violations = 0;   ///< |v_r| > v_max
-  int turn_violations = 0;    ///< |w_r| > w_max
-  int accel_violations = 0;   ///< |dv_r/dt| > a_max
+  int samples = 0;           ///< samples checked
+  int speed_violations = 0;  ///< |v_r| > v_max
+  int turn_violations = 0;   ///< |w_r| > w_max
+  int accel_violations = 0;  ///< |dv_r/dt| > a_max
   double peak_speed = 0.0, peak_turn_rate = 0.0, peak_accel = 0.0;
   double first_violation_t = -1.0;  ///< time of the first violation, -1 if none
   bool feasible() const { return speed_violations + turn_violations + accel_violations == 0; }

@@ -20,8 +20,8 @@ struct StepRecord {
   Pose2 odometry = Pose2::Zero();  ///< AMR dead reckoning
   Pose2 measured = Pose2::Zero();  ///< the pose the controller saw (with measurement noise)
   Twist2 odometry_velocity = Twist2::Zero();
-  ReferenceSample reference;  ///< the true reference at t (metrics use it)
-  double reference_age_s = 0.0;  ///< t minus the time stamp of the message the AMR used
+  ReferenceSample reference;        ///< the true reference at t (metrics use it)
+  double reference_age_s = 0.0;     ///< t minus the time stamp of the message the AMR used
   Twist2 command = Twist2::Zero();  ///< controller output u
   Twist2 applied = Twist2::Zero();  ///< after saturation
   bool saturated = false;

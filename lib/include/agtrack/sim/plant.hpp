@@ -49,8 +49,8 @@ class DiffDrivePlant {
   /// Applies `velocity` (already saturated, plus any velocity-channel disturbance) for one period.
   void step(const Twist2& velocity);
 
-  Pose2 pose() const;              ///< ground-truth pose, heading wrapped
-  Pose2 odometry() const;          ///< dead-reckoned pose (no slip noise)
+  Pose2 pose() const;               ///< ground-truth pose, heading wrapped
+  Pose2 odometry() const;           ///< dead-reckoned pose (no slip noise)
   Twist2 odometryVelocity() const;  ///< current (v, w) in the robot frame
   double time() const { return period_ * static_cast<double>(steps_); }
   int steps() const { return steps_; }

@@ -2,6 +2,7 @@
 // A scenario assembled from a validated Config: reference, plant, controller, loop.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,6 @@
 #include "agtrack/metrics/metrics.hpp"
 #include "agtrack/mpc/options.hpp"
 #include "agtrack/observer/harmonic_observer.hpp"
-#include <optional>
 #include "agtrack/reference/reference.hpp"
 #include "agtrack/reference/sampled_reference.hpp"
 #include "agtrack/sim/closed_loop.hpp"
@@ -30,7 +30,7 @@ struct Scenario {
 
 /// reference.type = quadrotor: the simulated UAV's flight ([uav]) projected onto the ground.
 std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& config,
-                                                         std::vector<std::string>& warnings);
+                                                          std::vector<std::string>& warnings);
 
 /// [disturbance] as loop options (blocks validated; T converts frequency/decay blocks).
 DisturbanceOptions disturbanceFromConfig(const Config& config, double T);
@@ -50,7 +50,7 @@ Scenario buildScenario(const Config& config);
 std::unique_ptr<Reference> buildReference(const Config& config, std::vector<std::string>& warnings);
 /// A recorded path (reference.type = rawlog or text) as a reference.
 std::unique_ptr<SampledReference> buildRecordedReference(const Config& config,
-                                                        std::vector<std::string>& warnings);
+                                                         std::vector<std::string>& warnings);
 /// The configured controller: the feedback law, wrapped with the observer's feed-forward when
 /// [observer] enabled = true (u = u_m - u_d).
 std::unique_ptr<Controller> buildController(const Config& config,
