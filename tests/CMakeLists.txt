@@ -37,3 +37,19 @@ if(AGTRACK_BUILD_BENCHMARKS)
     target_include_directories(agtrack_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
   endif()
 endif()
+
+# House style: the sources must be clang-format clean (Google base, 100 columns; .clang-format).
+if(AGTRACK_BUILD_TESTS)
+  find_program(CLANG_FORMAT clang-format)
+  if(AGTRACK_WERROR AND NOT CLANG_FORMAT)
+    message(FATAL_ERROR "clang-format not found (installed by .ci/install-deps)")
+  endif()
+  if(CLANG_FORMAT)
+    file(GLOB_RECURSE format_sources CONFIGURE_DEPENDS
+         ${PROJECT_SOURCE_DIR}/lib/*.cpp ${PROJECT_SOURCE_DIR}/lib/*.hpp
+         ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.cpp
+         ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+    add_test(NAME Style.ClangFormatClean
+             COMMAND ${CLANG_FORMAT} --dry-run --Werror ${format_sources})
+  endif()
+endif()
