@@ -76,7 +76,10 @@ int runCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
     err << "agtrack: simulating " << std::setw(3) << decile * 10 << " %\n";
   };
   const auto t0 = std::chrono::steady_clock::now();
-  RunOutcome run = runScenario(config, progress);
+  auto loading = [&](size_t entries) {
+    if (!ra.quiet) err << "agtrack: reading the reference: " << entries << " entries\n";
+  };
+  RunOutcome run = runScenario(config, progress, loading);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& w : run.warnings) err << "agtrack: warning: " << w << "\n";
   writeRunOutputs(out_dir, run.records, run.metrics, config.effectiveIni(),

@@ -5,8 +5,9 @@
 
 namespace agtrack {
 
-std::unique_ptr<SampledReference> buildRecordedReference(const Config& c,
-                                                         std::vector<std::string>& warnings) {
+std::unique_ptr<SampledReference> buildRecordedReference(
+    const Config& c, std::vector<std::string>& warnings,
+    const std::function<void(size_t)>& load_progress) {
   const std::string type = c.getString("reference", "type");
   const std::string file = c.getPath("reference", "file");
   if (file.empty()) {
@@ -19,6 +20,7 @@ std::unique_ptr<SampledReference> buildRecordedReference(const Config& c,
   o.label = c.getString("reference", "label");
   o.text_rate_hz = c.getDouble("reference", "text_rate_hz");
   o.max_gap_s = c.getDouble("reference", "max_gap_s");
+  o.progress = load_progress;
   LoadedPath path = type == "rawlog" ? loadRawlogPath(file, o) : loadTextPath(file, o);
   warnings.insert(warnings.end(), path.warnings.begin(), path.warnings.end());
   if (c.getBool("reference", "translate_to_start")) {

@@ -19,9 +19,10 @@ Pose2 startPose(const Config& c, const std::string& section) {
 
 }  // namespace
 
-std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::string>& warnings) {
+std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::string>& warnings,
+                                          const std::function<void(size_t)>& load_progress) {
   const std::string type = c.getString("reference", "type");
-  if (type == "rawlog" || type == "text") return buildRecordedReference(c, warnings);
+  if (type == "rawlog" || type == "text") return buildRecordedReference(c, warnings, load_progress);
   if (type == "quadrotor") return buildQuadrotorReference(c, warnings);
   const Pose2 start = startPose(c, "reference");
   const double v = c.getDouble("reference", "v");
@@ -107,7 +108,7 @@ void checkRecordedFeasibility(const Config& c, SampledReference& ref, Scenario& 
 
 }  // namespace
 
-Scenario buildScenario(const Config& c) {
+Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_progress) {
   Scenario s;
   s.loop.period_s = c.getDouble("simulation", "period_s");
   s.loop.duration_s = c.getDouble("simulation", "duration_s");
@@ -130,7 +131,7 @@ Scenario buildScenario(const Config& c) {
   p.phi_bias_radps = c.getDouble("robot", "noise_phi_bias_radps");
   p.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
   s.loop.disturbance = disturbanceFromConfig(c, s.loop.period_s);
-  s.reference = buildReference(c, s.warnings);
+  s.reference = buildReference(c, s.warnings, load_progress);
   if (auto* rec = dynamic_cast<SampledReference*>(s.reference.get())) {
     checkRecordedFeasibility(c, *rec, s);
     if (rec->duration() < s.loop.duration_s && c.getString("reference", "type") != "quadrotor") {
@@ -171,8 +172,9 @@ void addDisturbanceMetrics(const std::vector<StepRecord>& records, double ss_sta
 
 }  // namespace
 
-RunOutcome runScenario(const Config& config, const std::function<void(double)>& progress) {
-  Scenario s = buildScenario(config);
+RunOutcome runScenario(const Config& config, const std::function<void(double)>& progress,
+                       const std::function<void(size_t)>& load_progress) {
+  Scenario s = buildScenario(config, load_progress);
   s.loop.progress = progress;
   DiffDrivePlant plant(s.plant, s.loop.period_s);
   RunOutcome out;

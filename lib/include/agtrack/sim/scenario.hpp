@@ -45,12 +45,15 @@ MpcOptions mpcOptionsFromConfig(const Config& config);
 std::unique_ptr<Controller> buildMpcController(const Config& config);
 
 /// Builds every component from `config`. Throws ConfigError for inconsistent settings.
-Scenario buildScenario(const Config& config);
+/// `load_progress` (may be empty) gets the number of entries read from a large recorded path.
+Scenario buildScenario(const Config& config, const std::function<void(size_t)>& load_progress = {});
 /// The configured reference; recorded paths (rawlog, text) append their repairs to `warnings`.
-std::unique_ptr<Reference> buildReference(const Config& config, std::vector<std::string>& warnings);
+std::unique_ptr<Reference> buildReference(const Config& config, std::vector<std::string>& warnings,
+                                          const std::function<void(size_t)>& load_progress = {});
 /// A recorded path (reference.type = rawlog or text) as a reference.
-std::unique_ptr<SampledReference> buildRecordedReference(const Config& config,
-                                                         std::vector<std::string>& warnings);
+std::unique_ptr<SampledReference> buildRecordedReference(
+    const Config& config, std::vector<std::string>& warnings,
+    const std::function<void(size_t)>& load_progress = {});
 /// The configured controller: the feedback law, wrapped with the observer's feed-forward when
 /// [observer] enabled = true (u = u_m - u_d).
 std::unique_ptr<Controller> buildController(const Config& config,
@@ -63,6 +66,7 @@ struct RunOutcome {
 };
 
 /// Builds and runs the scenario; `progress` (may be empty) gets the fraction done.
-RunOutcome runScenario(const Config& config, const std::function<void(double)>& progress = {});
+RunOutcome runScenario(const Config& config, const std::function<void(double)>& progress = {},
+                       const std::function<void(size_t)>& load_progress = {});
 
 }  // namespace agtrack
