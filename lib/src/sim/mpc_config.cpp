@@ -65,7 +65,11 @@ MpcOptions mpcOptionsFromConfig(const Config& c) {
   try {
     o.validate(c.getDouble("simulation", "period_s"));
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(c.source() + ": " + e.what());
+    // MpcOptions names its fields; the ini key of dt_pred carries its unit.
+    std::string msg = e.what();
+    const auto at = msg.find("mpc.dt_pred ");
+    if (at != std::string::npos) msg.replace(at, 12, "mpc.dt_pred_s ");
+    throw ConfigError(c.source() + ": " + msg);
   }
   return o;
 }

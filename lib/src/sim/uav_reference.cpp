@@ -72,6 +72,13 @@ FlightOptions flightOptionsFromConfig(const Config& c, double duration_s) {
 
 std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
                                                           std::vector<std::string>& warnings) {
+  const double integration = c.getDouble("uav", "integration_rate_hz");
+  const double output = c.getDouble("uav", "output_rate_hz");
+  const double ratio = integration / output;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1) {
+    throw ConfigError(c.source() + " [uav] output_rate_hz = " + std::to_string(output) +
+                      ": must divide integration_rate_hz = " + std::to_string(integration));
+  }
   try {
     const Mission mission = missionFromConfig(c);
     // Fly past the end of the run so the MPC preview (up to a few seconds) stays defined.
