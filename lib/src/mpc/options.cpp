@@ -7,6 +7,22 @@
 #include <string>
 
 namespace agtrack {
+
+const char* algorithmName(MpcAlgorithm a) {
+  switch (a) {
+    case MpcAlgorithm::kSlsqp:
+      return "Slsqp";
+    case MpcAlgorithm::kMma:
+      return "Mma";
+    case MpcAlgorithm::kCcsaq:
+      return "Ccsaq";
+    case MpcAlgorithm::kAuglag:
+      return "Auglag";
+    case MpcAlgorithm::kLbfgs:
+      return "Lbfgs";
+  }
+  return "Unknown";
+}
 namespace {
 
 template <typename T>

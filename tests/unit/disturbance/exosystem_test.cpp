@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "test_util.hpp"
+
 namespace agtrack {
 namespace {
 
@@ -16,15 +18,9 @@ Eigen::Matrix2d rotation(double angle) {
   return R;
 }
 
-// Runs `f` and returns the std::invalid_argument message ("" if nothing was thrown).
 template <typename F>
-std::string invalidArgumentMessage(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+std::string invalidArgumentMessage(F&& f) {
+  return test::errorMessage<std::invalid_argument>(std::forward<F>(f));
 }
 
 TEST(Exosystem, PureRotationBlockMatchesClosedForm) {

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "agtrack/io/run_output.hpp"
+#include "test_util.hpp"
 
 namespace agtrack {
 namespace fs = std::filesystem;
@@ -29,12 +30,7 @@ std::string tempFile(const std::string& name, const std::string& content) {
 
 template <typename F>
 std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "<no error>";
+  return test::errorMessage<std::runtime_error>(std::forward<F>(f));
 }
 
 TEST(RawlogPath, SfOdometryMatchesAnIndependentCompositionOfTheIncrements) {

@@ -16,22 +16,6 @@
 namespace agtrack {
 namespace {
 
-std::string algorithmName(MpcAlgorithm a) {
-  switch (a) {
-    case MpcAlgorithm::kSlsqp:
-      return "Slsqp";
-    case MpcAlgorithm::kMma:
-      return "Mma";
-    case MpcAlgorithm::kCcsaq:
-      return "Ccsaq";
-    case MpcAlgorithm::kAuglag:
-      return "Auglag";
-    case MpcAlgorithm::kLbfgs:
-      return "Lbfgs";
-  }
-  return "Unknown";
-}
-
 constexpr double kT = 0.02;
 constexpr int kSteps = 1000;  // 20 s
 

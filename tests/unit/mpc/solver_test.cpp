@@ -9,22 +9,6 @@
 namespace agtrack {
 namespace {
 
-std::string algorithmName(MpcAlgorithm a) {
-  switch (a) {
-    case MpcAlgorithm::kSlsqp:
-      return "Slsqp";
-    case MpcAlgorithm::kMma:
-      return "Mma";
-    case MpcAlgorithm::kCcsaq:
-      return "Ccsaq";
-    case MpcAlgorithm::kAuglag:
-      return "Auglag";
-    case MpcAlgorithm::kLbfgs:
-      return "Lbfgs";
-  }
-  return "Unknown";
-}
-
 // min (x0 - 2)^2 + 10 (x1 - x0^2)^2 s.t. x0 + x1 <= bound, box [-5, 5]^2.
 class SmallNlp final : public NlpCallbacks {
  public:

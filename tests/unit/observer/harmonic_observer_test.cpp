@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "agtrack/model/unicycle.hpp"
+#include "test_util.hpp"
 
 namespace agtrack {
 namespace {
@@ -19,13 +20,8 @@ namespace {
 constexpr double kT = 0.02;
 
 template <typename F>
-std::string invalidArgumentMessage(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+std::string invalidArgumentMessage(F&& f) {
+  return test::errorMessage<std::invalid_argument>(std::forward<F>(f));
 }
 
 // Three well separated harmonics (1, 3.5 and 7 rad/s; the last one decaying).

@@ -34,6 +34,9 @@ enum class MpcGradient {
   kFiniteDifference,  ///< forward differences: the baseline the benchmark compares against
 };
 
+/// Short name of an algorithm ("Slsqp", "Lbfgs", ...) for logs and test names.
+const char* algorithmName(MpcAlgorithm algorithm);
+
 struct MpcOptions {
   MpcModel model = MpcModel::kUnicycle;
   int horizon = 20;      ///< n prediction steps
