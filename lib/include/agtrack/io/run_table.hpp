@@ -1,0 +1,55 @@
+#pragma once
+// A finished run as named columns, read back from run.csv or run.rawlog (or built from the
+// records in memory), so that plots and comparisons work on any of the three sources alike.
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "agtrack/sim/closed_loop.hpp"
+
+namespace agtrack {
+
+struct RunTable {
+  std::string label;                      ///< legend name when runs are overlaid
+  std::vector<std::string> columns;       ///< run.csv names (doc/columns.md)
+  std::vector<std::vector<double>> data;  ///< column-major: data[c][row]
+  /// [robot] v_max / w_max of the run's effective config; NaN when not known.
+  double v_max = std::numeric_limits<double>::quiet_NaN();
+  double w_max = std::numeric_limits<double>::quiet_NaN();
+
+  bool has(const std::string& name) const;
+  /// Throws std::runtime_error naming the run, the missing column and the columns present.
+  const std::vector<double>& col(const std::string& name) const;
+  std::size_t rows() const { return data.empty() ? 0 : data.front().size(); }
+  /// Appends a column. Throws std::invalid_argument for a duplicate name or a length that
+  /// differs from the existing columns.
+  void addColumn(const std::string& name, std::vector<double> values);
+};
+
+/// The records as a table with exactly the run.csv columns (csvColumns()).
+RunTable runTableFromRecords(const std::vector<StepRecord>& records, const std::string& label);
+
+/// Reads v_max / w_max from the [robot] section of an ini text (an effective config or the
+/// rawlog comment) into `table`; keys that are absent or not plain numbers leave it unchanged.
+void setLimitsFromIni(RunTable& table, const std::string& ini_text);
+
+/// Strict run.csv reader: a header line, then rows with the header's cell count, every cell a
+/// number (nan/inf allowed, as run.csv writes them). Throws DataError naming file:line and the
+/// column for malformed input, and for an empty file or one without data rows. The label is the
+/// run folder's name for "run.csv", else the file's stem.
+RunTable readRunCsv(const std::string& path);
+
+/// Reads a run.rawlog written by agtrack: t, x, y, theta (AMR_GROUND_TRUTH), x_r, y_r, theta_r,
+/// z_uav (UAV_POSE), x_odo, y_odo, theta_odo, v, w (AMR_ODOMETRY and its velocities), whichever
+/// streams are present, plus e_long, e_lat, e_theta, e_pos derived from the two poses when both
+/// are. v_max / w_max come from the config comment. Throws DataError naming the file and entry
+/// for unreadable entries and streams whose time stamps do not line up.
+RunTable readRunRawlog(const std::string& path);
+
+/// A run folder (its run.csv, else its run.rawlog) or a .csv / .rawlog file. A config.ini next
+/// to the data supplies v_max / w_max. Throws DataError when nothing readable is there.
+RunTable readRun(const std::string& dir_or_file);
+
+}  // namespace agtrack
