@@ -40,10 +40,10 @@ void disturbances(Figure& f, const rp::Runs& runs) {
 }
 
 void slack(Figure& f, const rp::Runs& runs) {
-  rp::timeSeries(f.axes(0, 0), runs, "slack_v", "Relaxing factor gamma, linear channel", "slack_v",
-                 "m/s");
-  rp::timeSeries(f.axes(1, 0), runs, "slack_w", "Relaxing factor gamma, angular channel", "slack_w",
-                 "rad/s");
+  rp::timeSeries(f.axes(0, 0), runs, "slack_v", "Relaxing factor gamma, linear channel",
+                 "gamma_v (slack_v)", "-");
+  rp::timeSeries(f.axes(1, 0), runs, "slack_w", "Relaxing factor gamma, angular channel",
+                 "gamma_w (slack_w)", "-");
 }
 
 // A panel of the overview whose columns no run has says so instead of showing empty axes.

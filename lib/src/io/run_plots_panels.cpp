@@ -64,16 +64,16 @@ bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
 // run that has it; a run whose copy differs gets its own thin line in its colour.
 void sharedLine(Axes& axes, const Runs& runs, const std::string& x_name, const std::string& name,
                 const std::string& label) {
-  const RunTable* first = nullptr;
+  const RunTable* base = nullptr;
   for (size_t i = 0; i < runs.size(); ++i) {
     if (!hasAll(runs[i], {x_name, name})) continue;
-    if (!first) {
-      first = &runs[i];
+    if (!base) {
+      base = &runs[i];
       axes.addLine(runs[i].col(x_name), runs[i].col(name), targetStyle(), label);
-    } else if (!sameValues(first->col(name), runs[i].col(name)) ||
-               !sameValues(first->col(x_name), runs[i].col(x_name))) {
+    } else if (!sameValues(base->col(name), runs[i].col(name)) ||
+               !sameValues(base->col(x_name), runs[i].col(x_name))) {
       axes.addLine(runs[i].col(x_name), runs[i].col(name), {paletteColor(i), 1.2, true},
-                   label + " (" + runName(runs, i) + ")");
+                   (label.empty() ? name : label) + " (" + runName(runs, i) + ")");
     }
   }
 }
@@ -133,19 +133,30 @@ void timeSeriesMulti(Axes& axes, const Runs& runs, const std::vector<std::string
                    entry(runs, i, names[j]));
     }
   }
-  for (const auto& target : targets) sharedLine(axes, runs, "t", target, target + " (target)");
+  // One legend entry for all targets: they share the black dashed style.
+  std::string target_label;
+  for (const auto& target : targets) target_label += (target_label.empty() ? "" : ", ") + target;
+  for (size_t j = 0; j < targets.size(); ++j) {
+    sharedLine(axes, runs, "t", targets[j], j == 0 ? target_label + " (target)" : "");
+  }
   timeAxes(axes, title, y_label, "");
 }
 
 void topView(Axes& axes, const Runs& runs) {
   for (size_t i = 0; i < runs.size(); ++i) {
     if (!hasAll(runs[i], {"x", "y"})) continue;
-    const auto &x = runs[i].col("x"), &y = runs[i].col("y");
-    axes.addLine(x, y, runStyle(i, i), runs.size() == 1 ? "AMR" : runName(runs, i));
-    axes.addScatter(first(x), first(y), {paletteColor(i), 9.0, MarkerShape::kCircle},
-                    i == 0 ? "AMR start" : "");
+    axes.addLine(runs[i].col("x"), runs[i].col("y"), runStyle(i, i),
+                 runs.size() == 1 ? "AMR" : runName(runs, i));
   }
   sharedLine(axes, runs, "x_r", "y_r", "target (UAV ground projection)");
+  // Markers after the lines so they stay visible and the legend lists the paths first.
+  bool first_start = true;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (!hasAll(runs[i], {"x", "y"})) continue;
+    axes.addScatter(first(runs[i].col("x")), first(runs[i].col("y")),
+                    {paletteColor(i), 9.0, MarkerShape::kCircle}, first_start ? "AMR start" : "");
+    first_start = false;
+  }
   for (const auto& run : runs) {
     if (!hasAll(run, {"x_r", "y_r"})) continue;
     axes.addScatter(first(run.col("x_r")), first(run.col("y_r")),
@@ -212,10 +223,10 @@ void disturbance(Axes& axes, const Runs& runs) {
   for (size_t i = 0; i < runs.size(); ++i) {
     if (!hasAll(runs[i], {"t", "d_hat"})) continue;
     axes.addLine(runs[i].col("t"), runs[i].col("d_hat"), runStyle(i, i),
-                 entry(runs, i, "d_hat (observer)"));
+                 runs.size() == 1 ? "d_hat (observer)" : "d_hat (" + runName(runs, i) + ")");
   }
   sharedLine(axes, runs, "t", "d", "d (true)");
-  timeAxes(axes, "Disturbance d and its observer estimate d_hat", "d, d_hat", "input units");
+  timeAxes(axes, "Disturbance d and its observer estimate d_hat", "d, d_hat", "");
 }
 
 void disturbanceError(Axes& axes, const Runs& runs) {
@@ -226,7 +237,7 @@ void disturbanceError(Axes& axes, const Runs& runs) {
     for (size_t k = 0; k < diff.size(); ++k) diff[k] -= d_hat[k];
     axes.addLine(runs[i].col("t"), diff, runStyle(i, i), runs.size() == 1 ? "" : runName(runs, i));
   }
-  timeAxes(axes, "Estimation error d - d_hat", "d - d_hat", "input units");
+  timeAxes(axes, "Estimation error d - d_hat", "d - d_hat", "");
 }
 
 void solveTime(Axes& axes, const Runs& runs) {
