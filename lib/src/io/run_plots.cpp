@@ -46,11 +46,17 @@ void slack(Figure& f, const rp::Runs& runs) {
                  "gamma_w (slack_w)", "-");
 }
 
-// A panel of the overview whose columns no run has says so instead of showing empty axes.
+// An overview panel shows `fill` when some run has `needs`, else `alternative` when some run
+// has `alt_needs` (a rawlog has no observer or solver data, but its poses say more), else a
+// titled empty panel that says the data was not recorded.
 void panelOr(Axes& axes, const rp::Runs& runs, const std::vector<std::string>& needs,
-             const std::string& title, const std::function<void(Axes&)>& fill) {
+             const std::string& title, const std::function<void(Axes&)>& fill,
+             const std::vector<std::string>& alt_needs = {},
+             const std::function<void(Axes&)>& alternative = {}) {
   if (rp::anyHas(runs, needs)) {
     fill(axes);
+  } else if (alternative && rp::anyHas(runs, alt_needs)) {
+    alternative(axes);
   } else {
     axes.setTitle(title + " (not recorded)");
   }
@@ -67,10 +73,16 @@ void overview(Figure& f, const rp::Runs& runs) {
   panelOr(f.axes(1, 1), runs, {"t", "v"}, "Commands", [&](Axes& a) {
     rp::timeSeriesMulti(a, runs, {"v", "w"}, {}, "Applied commands", "v [m/s], w [rad/s]");
   });
-  panelOr(f.axes(2, 0), runs, {"t", "d", "d_hat"}, "Disturbance",
-          [&](Axes& a) { rp::disturbance(a, runs); });
-  panelOr(f.axes(2, 1), runs, {"t", "solve_time_s"}, "Solver time",
-          [&](Axes& a) { rp::solveTime(a, runs); });
+  panelOr(
+      f.axes(2, 0), runs, {"t", "d", "d_hat"}, "Disturbance",
+      [&](Axes& a) { rp::disturbance(a, runs); }, {"t", "e_theta"},
+      [&](Axes& a) {
+        rp::timeSeries(a, runs, "e_theta", "Heading error theta - theta_r", "e_theta", "rad");
+      });
+  panelOr(
+      f.axes(2, 1), runs, {"t", "solve_time_s"}, "Solver time",
+      [&](Axes& a) { rp::solveTime(a, runs); }, {"t", "x", "y", "x_odo", "y_odo"},
+      [&](Axes& a) { rp::odometryDrift(a, runs); });
   std::string names;
   for (const auto& run : runs) names += (names.empty() ? "" : " vs ") + run.label;
   f.setSuptitle("Run overview" + (names.empty() ? std::string() : ": " + names));

@@ -240,6 +240,20 @@ void disturbanceError(Axes& axes, const Runs& runs) {
   timeAxes(axes, "Estimation error d - d_hat", "d - d_hat", "");
 }
 
+void odometryDrift(Axes& axes, const Runs& runs) {
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const RunTable& run = runs[i];
+    if (!hasAll(run, {"t", "x", "y", "x_odo", "y_odo"})) continue;
+    const auto &x = run.col("x"), &y = run.col("y");
+    const auto &x_odo = run.col("x_odo"), &y_odo = run.col("y_odo");
+    std::vector<double> drift(run.rows());
+    for (size_t k = 0; k < drift.size(); ++k)
+      drift[k] = std::hypot(x_odo[k] - x[k], y_odo[k] - y[k]);
+    axes.addLine(run.col("t"), drift, runStyle(i, i), runs.size() == 1 ? "" : runName(runs, i));
+  }
+  timeAxes(axes, "Odometry drift |p_odo - p|", "drift", "m");
+}
+
 void solveTime(Axes& axes, const Runs& runs) {
   for (size_t i = 0; i < runs.size(); ++i) {
     if (!hasAll(runs[i], {"t", "fallback"})) continue;

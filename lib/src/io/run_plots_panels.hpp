@@ -35,6 +35,8 @@ void command(Axes& axes, const Runs& runs, const std::string& name, const std::s
 void disturbance(Axes& axes, const Runs& runs);
 /// d - d_hat per run.
 void disturbanceError(Axes& axes, const Runs& runs);
+/// Distance between the dead-reckoned and the true AMR position over time.
+void odometryDrift(Axes& axes, const Runs& runs);
 /// MPC solve time in ms against the control period, with fallback events.
 void solveTime(Axes& axes, const Runs& runs);
 
