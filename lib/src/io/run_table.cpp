@@ -42,7 +42,7 @@ std::vector<std::string> splitCells(const std::string& line) {
 
 // The name a legend shows: the run folder for the standard file names, else the file's stem.
 std::string labelFor(const fs::path& file, const char* standard_name) {
-  if (file.filename() == standard_name && file.has_parent_path()) {
+  if (file.filename() == standard_name) {
     const fs::path parent = fs::absolute(file).parent_path();
     if (!parent.filename().empty()) return parent.filename().string();
   }

@@ -160,9 +160,8 @@ RunTable readRunRawlog(const std::string& path) {
   checkAligned(path, *base, base_label, s.odometry, kOdometryLabel);
   RunTable table;
   const std::filesystem::path file(path);
-  table.label = file.filename() == "run.rawlog"
-                    ? std::filesystem::absolute(file).parent_path().filename().string()
-                    : file.stem().string();
+  const std::string folder = std::filesystem::absolute(file).parent_path().filename().string();
+  table.label = file.filename() == "run.rawlog" && !folder.empty() ? folder : file.stem().string();
   table.addColumn("t", base->t);
   addStream(table, s.ground_truth, {"x", "y", "theta"});
   addStream(table, s.uav, {"x_r", "y_r", "theta_r", "z_uav"});

@@ -126,8 +126,9 @@ TEST(RunPlots, SurvivesNanSingleRowConstantAndEmptyTables) {
       syntheticTable(50, [](size_t, size_t) { return std::nan(""); }),
       syntheticTable(0, [](size_t, size_t) { return 0.0; }),
   };
+  const fs::path root = plot_test::freshDir();
   for (size_t i = 0; i < cases.size(); ++i) {
-    const fs::path dir = plot_test::freshDir() / std::to_string(i);
+    const fs::path dir = root / std::to_string(i);
     std::vector<std::string> paths;
     ASSERT_NO_THROW(paths = writeRunPlots({cases[i]}, dir.string())) << "case " << i;
     EXPECT_EQ(fileNames(paths), kAllPlots) << "case " << i;
