@@ -88,71 +88,60 @@ void overview(Figure& f, const rp::Runs& runs) {
   f.setSuptitle("Run overview" + (names.empty() ? std::string() : ": " + names));
 }
 
+void xOverTime(Figure& f, const rp::Runs& runs) {
+  rp::timeVsTarget(f.axes(), runs, "x", "x_r", "x position: AMR and target (UAV projection)");
+}
+
+void yOverTime(Figure& f, const rp::Runs& runs) {
+  rp::timeVsTarget(f.axes(), runs, "y", "y_r", "y position: AMR and target (UAV projection)");
+}
+
+void topView(Figure& f, const rp::Runs& runs) { rp::topView(f.axes(), runs); }
+void flight(Figure& f, const rp::Runs& runs) { rp::flight3d(f.axes(), runs); }
+void solver(Figure& f, const rp::Runs& runs) { rp::solveTime(f.axes(), runs); }
+
+// clang-format off
 const std::vector<PlotSpec>& specs() {
   static const std::vector<PlotSpec> kSpecs = {
-      {"x_over_time.png",
-       {"t", "x", "x_r"},
-       1,
-       1,
-       1400,
-       900,
-       [](Figure& f, const rp::Runs& r) {
-         rp::timeVsTarget(f.axes(), r, "x", "x_r", "x position: AMR and target (UAV projection)");
-       }},
-      {"y_over_time.png",
-       {"t", "y", "y_r"},
-       1,
-       1,
-       1400,
-       900,
-       [](Figure& f, const rp::Runs& r) {
-         rp::timeVsTarget(f.axes(), r, "y", "y_r", "y position: AMR and target (UAV projection)");
-       }},
+      {"x_over_time.png", {"t", "x", "x_r"}, 1, 1, 1400, 900, xOverTime},
+      {"y_over_time.png", {"t", "y", "y_r"}, 1, 1, 1400, 900, yOverTime},
       {"tracking_errors.png", {"t", "e_long", "e_lat", "e_theta"}, 3, 1, 1400, 1200, errors},
-      {"top_view.png",
-       {"x", "y"},
-       1,
-       1,
-       1400,
-       1000,
-       [](Figure& f, const rp::Runs& r) { rp::topView(f.axes(), r); }},
-      {"flight_3d.png",
-       {"x", "y", "x_r", "y_r", "z_uav"},
-       1,
-       1,
-       1400,
-       1000,
-       [](Figure& f, const rp::Runs& r) { rp::flight3d(f.axes(), r); }},
+      {"top_view.png", {"x", "y"}, 1, 1, 1400, 1000, topView},
+      {"flight_3d.png", {"x", "y", "x_r", "y_r", "z_uav"}, 1, 1, 1400, 1000, flight},
       {"commands.png", {"t", "v", "w"}, 2, 1, 1400, 1000, commands},
       {"disturbance.png", {"t", "d", "d_hat"}, 2, 1, 1400, 1000, disturbances},
       {"slack.png", {"t", "slack_v", "slack_w"}, 2, 1, 1400, 1000, slack},
-      {"solver.png",
-       {"t", "solve_time_s", "fallback"},
-       1,
-       1,
-       1400,
-       900,
-       [](Figure& f, const rp::Runs& r) { rp::solveTime(f.axes(), r); }},
+      {"solver.png", {"t", "solve_time_s", "fallback"}, 1, 1, 1400, 900, solver},
       {"overview.png", {"x", "y"}, 3, 2, 1920, 1350, overview},
   };
   return kSpecs;
 }
+// clang-format on
 
 }  // namespace
 
+std::vector<RunPlot> buildRunPlots(const std::vector<RunTable>& runs) {
+  if (runs.empty()) throw std::invalid_argument("run plots: no runs to plot");
+  std::vector<RunPlot> plots;
+  for (const auto& spec : specs()) {
+    if (!rp::anyHas(runs, spec.needs)) continue;
+    RunPlot plot{spec.file, Figure(spec.rows, spec.cols, spec.width, spec.height)};
+    spec.draw(plot.figure, runs);
+    plots.push_back(std::move(plot));
+  }
+  return plots;
+}
+
 std::vector<std::string> writeRunPlots(const std::vector<RunTable>& runs,
                                        const std::string& out_dir) {
-  if (runs.empty()) throw std::invalid_argument("writeRunPlots: no runs to plot");
+  const std::vector<RunPlot> plots = buildRunPlots(runs);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create plot folder: " + ec.message());
   std::vector<std::string> written;
-  for (const auto& spec : specs()) {
-    if (!rp::anyHas(runs, spec.needs)) continue;
-    Figure figure(spec.rows, spec.cols, spec.width, spec.height);
-    spec.draw(figure, runs);
-    const std::string path = (std::filesystem::path(out_dir) / spec.file).string();
-    figure.savePng(path);
+  for (const auto& plot : plots) {
+    const std::string path = (std::filesystem::path(out_dir) / plot.file).string();
+    plot.figure.savePng(path);
     written.push_back(path);
   }
   return written;

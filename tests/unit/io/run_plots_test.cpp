@@ -149,5 +149,113 @@ TEST(RunPlots, ThrowsForNoRunsAndSkipsEverythingWithoutColumns) {
   EXPECT_TRUE(writeRunPlots({only_time}, dir.string()).empty());
 }
 
+const Figure& plotNamed(const std::vector<RunPlot>& plots, const std::string& file) {
+  for (const auto& p : plots) {
+    if (p.file == file) return p.figure;
+  }
+  throw std::runtime_error("no plot " + file);
+}
+
+RunTable withColumn(RunTable table, const std::string& name,
+                    const std::function<void(std::vector<double>&)>& edit) {
+  for (size_t c = 0; c < table.columns.size(); ++c) {
+    if (table.columns[c] == name) edit(table.data[c]);
+  }
+  return table;
+}
+
+TEST(RunPlots, OverlayDrawsTheFirstRunSolidAndLaterRunsDashedUnderTheirLabels) {
+  RunTable other = tables().csv;
+  other.label = "without_do";
+  const auto plots = buildRunPlots({tables().csv, other});
+  const auto& series = plotNamed(plots, "x_over_time.png").axes().series();
+  ASSERT_EQ(series.size(), 3u);  // two runs and one shared target (identical in both)
+  EXPECT_EQ(series[0].label, "with_do");
+  EXPECT_FALSE(series[0].dashed);
+  EXPECT_EQ(series[1].label, "without_do");
+  EXPECT_TRUE(series[1].dashed);
+  EXPECT_NE(series[0].color, series[1].color);
+  EXPECT_EQ(series[2].label, "x_r (target)");
+}
+
+TEST(RunPlots, OverlayDrawsATargetAgainWhenARunsTargetDiffers) {
+  RunTable other = withColumn(tables().csv, "x_r", [](std::vector<double>& v) {
+    for (double& x : v) x += 0.1;
+  });
+  other.label = "moved";
+  const auto plots = buildRunPlots({tables().csv, other});
+  const auto& series = plotNamed(plots, "x_over_time.png").axes().series();
+  ASSERT_EQ(series.size(), 4u);
+  EXPECT_EQ(series[3].label, "x_r (target) (moved)");
+}
+
+TEST(RunPlots, TopViewHasEqualAspectAndStartMarkers) {
+  const auto plots = buildRunPlots({tables().csv});
+  const Figure& f = plotNamed(plots, "top_view.png");
+  EXPECT_TRUE(f.axes().equalAspect());
+  const PanelLayout l = f.layout(0, 0);
+  const double mx = (l.limits.x_hi - l.limits.x_lo) / l.width;
+  const double my = (l.limits.y_hi - l.limits.y_lo) / l.height;
+  EXPECT_NEAR(mx / my, 1.0, 1e-6);
+  int markers = 0;
+  for (const auto& s : f.axes().series()) markers += s.kind == Series::Kind::kScatter;
+  EXPECT_EQ(markers, 2);
+}
+
+TEST(RunPlots, CommandsShowTheVelocityBoundsOfTheConfig) {
+  const auto plots = buildRunPlots({tables().csv});
+  const Figure& f = plotNamed(plots, "commands.png");
+  std::vector<double> v_lines, w_lines;
+  for (const auto& s : f.axes(0, 0).series()) {
+    if (s.kind == Series::Kind::kHLine) v_lines.push_back(s.y[0]);
+  }
+  for (const auto& s : f.axes(1, 0).series()) {
+    if (s.kind == Series::Kind::kHLine) w_lines.push_back(s.y[0]);
+  }
+  EXPECT_EQ(v_lines, (std::vector<double>{0.7, -0.7}));
+  EXPECT_EQ(w_lines, (std::vector<double>{3.14159, -3.14159}));
+  RunTable unknown = tables().csv;
+  unknown.v_max = unknown.w_max = std::nan("");
+  const auto unknown_plots = buildRunPlots({unknown});
+  for (const auto& s : plotNamed(unknown_plots, "commands.png").axes().series()) {
+    EXPECT_NE(s.kind, Series::Kind::kHLine);
+  }
+}
+
+TEST(RunPlots, SolverPlotMarksFallbacksAndTheControlPeriod) {
+  const RunTable run = withColumn(tables().csv, "fallback", [](std::vector<double>& v) {
+    v[10] = 1.0;
+    v[20] = 2.0;
+  });
+  const auto plots = buildRunPlots({run});
+  const auto& series = plotNamed(plots, "solver.png").axes().series();
+  bool found_events = false, found_period = false;
+  for (const auto& s : series) {
+    if (s.kind == Series::Kind::kVLines) {
+      found_events = true;
+      EXPECT_EQ(s.x, (std::vector<double>{run.col("t")[10], run.col("t")[20]}));
+      EXPECT_EQ(s.label, "fallback (2 steps)");
+    }
+    if (s.kind == Series::Kind::kHLine) {
+      found_period = true;
+      EXPECT_NEAR(s.y[0], 20.0, 1e-9);  // T = 0.02 s in ms
+    }
+  }
+  EXPECT_TRUE(found_events);
+  EXPECT_TRUE(found_period);
+}
+
+TEST(RunPlots, OverviewIsAThreeByTwoSheetOfAtLeast1800By1200) {
+  const auto plots = buildRunPlots({tables().csv});
+  const Figure& f = plotNamed(plots, "overview.png");
+  EXPECT_EQ(f.rows(), 3);
+  EXPECT_EQ(f.cols(), 2);
+  EXPECT_GE(f.width(), 1800);
+  EXPECT_GE(f.height(), 1200);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 2; ++c) EXPECT_FALSE(f.axes(r, c).empty()) << r << "," << c;
+  }
+}
+
 }  // namespace
 }  // namespace agtrack

@@ -6,8 +6,19 @@
 #include <vector>
 
 #include "agtrack/io/run_table.hpp"
+#include "agtrack/plot/figure.hpp"
 
 namespace agtrack {
+
+/// One figure of the run plots and the file name it is saved under.
+struct RunPlot {
+  std::string file;  ///< e.g. "top_view.png"
+  Figure figure;
+};
+
+/// The figures writeRunPlots saves, in the same order and with the same skipping rules, for
+/// callers that render them elsewhere or inspect them. Throws std::invalid_argument for no runs.
+std::vector<RunPlot> buildRunPlots(const std::vector<RunTable>& runs);
 
 /// Writes the PNGs into `out_dir` (created if missing) and returns their paths in this order:
 /// x_over_time, y_over_time, tracking_errors, top_view, flight_3d, commands, disturbance, slack,
