@@ -71,7 +71,8 @@ void overview(Figure& f, const rp::Runs& runs) {
     rp::timeSeriesMulti(a, runs, {"x", "y"}, {"x_r", "y_r"}, "Position over time", "x, y [m]");
   });
   panelOr(f.axes(1, 1), runs, {"t", "v"}, "Commands", [&](Axes& a) {
-    rp::timeSeriesMulti(a, runs, {"v", "w"}, {}, "Applied commands", "v [m/s], w [rad/s]");
+    const char* title = rp::anyHas(runs, {"v_cmd"}) ? "Applied commands" : "Odometry velocities";
+    rp::timeSeriesMulti(a, runs, {"v", "w"}, {}, title, "v [m/s], w [rad/s]");
   });
   panelOr(
       f.axes(2, 0), runs, {"t", "d", "d_hat"}, "Disturbance",

@@ -92,6 +92,9 @@ std::vector<double> first(const std::vector<double>& v) {
   return {v.empty() ? std::nan("") : v.front()};
 }
 
+// A rawlog records odometry velocities, not the commands: say which one a curve is.
+const char* sourceOf(const RunTable& run) { return run.has("v_cmd") ? " applied" : " (odometry)"; }
+
 }  // namespace
 
 bool anyHas(const Runs& runs, const std::vector<std::string>& names) {
@@ -208,15 +211,14 @@ void command(Axes& axes, const Runs& runs, const std::string& name, const std::s
   for (size_t i = 0; i < n; ++i) {
     if (hasAll(runs[i], {"t", name})) {
       axes.addLine(runs[i].col("t"), runs[i].col(name), runStyle(i, i),
-                   entry(runs, i, name + " applied"));
+                   entry(runs, i, name + sourceOf(runs[i])));
     }
     if (hasAll(runs[i], {"t", ff})) {
       axes.addLine(runs[i].col("t"), runs[i].col(ff), runStyle(i, n + i, 1.5),
                    entry(runs, i, ff + " feed-forward"));
     }
   }
-  timeAxes(axes, (v_bound ? "Linear velocity command v" : "Angular velocity command w"), name,
-           unit);
+  timeAxes(axes, (v_bound ? "Linear velocity v" : "Angular velocity w"), name, unit);
 }
 
 void disturbance(Axes& axes, const Runs& runs) {
