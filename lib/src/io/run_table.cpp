@@ -1,6 +1,8 @@
 #include "agtrack/io/run_table.hpp"
 
+#include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,13 +24,16 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
-// Whole-cell strtod: "1.5x", "" and " " are not numbers; nan and inf are (run.csv prints them).
+// Whole-cell strtod: "1.5x", "" and " " are not numbers; nan and inf are (run.csv prints them),
+// but a finite-looking cell that overflows (1e999) is not.
 bool parseCell(const std::string& text, double& value) {
   if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) != 0) return false;
   char* end = nullptr;
   errno = 0;
   value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE;
+  // Underflow (a denormal like 1e-320) is a valid reading; only overflow is not a number.
+  const bool overflow = errno == ERANGE && std::isinf(value);
+  return end == text.c_str() + text.size() && !overflow;
 }
 
 std::vector<std::string> splitCells(const std::string& line) {

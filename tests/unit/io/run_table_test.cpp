@@ -191,6 +191,15 @@ TEST(RunTable, CsvAcceptsNanAndCrLfLineEnds) {
   EXPECT_EQ(table.label, "nan");
 }
 
+TEST(RunTable, CsvAcceptsUnderflowButRejectsOverflow) {
+  const auto p = writeFile("tiny.csv", "t,x\n0,1e-320\n");
+  const RunTable table = readRunCsv(p.string());
+  EXPECT_GT(table.col("x")[0], 0.0);
+  EXPECT_LT(table.col("x")[0], 1e-300);
+  const auto q = writeFile("huge.csv", "t,x\n0,1e999\n");
+  expectDataError([&] { readRunCsv(q.string()); }, {"huge.csv:2:", "'1e999'"});
+}
+
 TEST(RunTable, LimitsComeOnlyFromTheRobotSection) {
   RunTable table;
   setLimitsFromIni(table,
