@@ -10,6 +10,8 @@
 #include "agtrack/io/options.hpp"
 #include "agtrack/io/path_loader.hpp"
 #include "agtrack/io/run_output.hpp"
+#include "agtrack/io/run_plots.hpp"
+#include "agtrack/io/run_table.hpp"
 #include "agtrack/sim/scenario.hpp"
 
 namespace agtrack {
@@ -83,13 +85,43 @@ int runCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& w : run.warnings) err << "agtrack: warning: " << w << "\n";
   writeRunOutputs(out_dir, run.records, run.metrics, config.effectiveIni(),
-                  config.getBool("output", "rawlog"));
+                  config.getBool("output", "rawlog"), config.getBool("output", "plots"));
   out << "agtrack: " << run.records.size() << " steps simulated in " << std::fixed
       << std::setprecision(2) << wall << " s wall time\n"
       << "  rms position error " << std::setprecision(4)
       << run.metrics.get("rms_position_error_m") * 1000.0 << " mm, steady state "
       << run.metrics.get("rms_position_error_m_ss") * 1000.0 << " mm\n"
       << "  results written to " << out_dir << "\n";
+  return kExitOk;
+}
+
+// agtrack plot RUN [RUN...] [--out DIR]: re-plot recorded runs (overlaid when several).
+int plotCommand(const std::vector<std::string>& args, std::ostream& out) {
+  std::vector<std::string> inputs;
+  std::string out_dir;
+  for (size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--out") {
+      if (i + 1 >= args.size()) throw UsageError("--out needs a value");
+      out_dir = args[++i];
+    } else if (args[i].rfind("--out=", 0) == 0) {
+      out_dir = args[i].substr(6);
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UsageError("unknown option '" + args[i] + "' for 'plot' (see agtrack --help)");
+    } else {
+      inputs.push_back(args[i]);
+    }
+  }
+  if (inputs.empty()) throw UsageError("'plot' needs a run folder, run.csv or run.rawlog");
+  std::vector<RunTable> runs;
+  for (const auto& in : inputs) runs.push_back(readRun(in));
+  if (out_dir.empty()) {
+    const std::filesystem::path first(inputs.front());
+    out_dir =
+        ((std::filesystem::is_directory(first) ? first : first.parent_path()) / "plots").string();
+  }
+  const auto files = writeRunPlots(runs, out_dir);
+  out << "agtrack: " << files.size() << " plots of " << runs.size() << " run(s) written to "
+      << out_dir << "\n";
   return kExitOk;
 }
 
@@ -103,8 +135,12 @@ Usage:
       Simulate one closed-loop run. CONFIG is an ini file (default: the embedded
       config/default.ini). --set overrides one option (repeatable), validated like a
       file entry. Outputs go to DIR (default: results/<CONFIG name>): run.csv,
-      run.rawlog, metrics.json and config.ini (the effective configuration).
-      Progress is printed on stderr unless --quiet.
+      run.rawlog, metrics.json, config.ini (the effective configuration) and the
+      PNG plots in DIR/plots. Progress is printed on stderr unless --quiet.
+  agtrack plot RUN [RUN...] [--out DIR]
+      Re-create the plots of recorded runs from a run folder, its run.csv or its
+      run.rawlog, without simulating. Several runs are overlaid with a legend.
+      Default DIR: <first RUN folder>/plots.
   agtrack options
       Print the reference of every configuration option (Markdown).
   agtrack columns
@@ -129,6 +165,7 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
       return kExitOk;
     }
     if (cmd == "run") return runCommand(args, out, err);
+    if (cmd == "plot") return plotCommand(args, out);
     if (cmd == "options") {
       out << optionsReferenceMarkdown();
       return kExitOk;

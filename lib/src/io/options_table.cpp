@@ -332,6 +332,7 @@ void addOutputs(std::vector<OptionDef>& t) {
   t.push_back(boolean("metrics", "compare_without_compensation", "false",
                       "also run without the observer (same disturbance) and report both"));
   t.push_back(boolean("output", "rawlog", "true", "write run.rawlog (MRPT observations-only)"));
+  t.push_back(boolean("output", "plots", "true", "write the PNG plots into plots/"));
   t.push_back(boolean("output", "record_timing", "true",
                       "write measured solve times (the only run.csv values that differ between "
                       "identical runs)"));

@@ -5,6 +5,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "agtrack/io/run_plots.hpp"
+#include "agtrack/io/run_table.hpp"
+
 namespace agtrack {
 
 namespace fs = std::filesystem;
@@ -133,7 +136,8 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 }
 
 void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& records,
-                     const Metrics& metrics, const std::string& effective_ini, bool write_rawlog) {
+                     const Metrics& metrics, const std::string& effective_ini, bool write_rawlog,
+                     bool write_plots) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create output folder: " + ec.message());
@@ -142,6 +146,7 @@ void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& 
   for (const char* name : {"metrics.json", "run.csv", "run.rawlog", "config.ini"}) {
     fs::remove(dir / name, ec);
   }
+  fs::remove_all(dir / "plots", ec);
   writeFileAtomically((dir / "config.ini").string(), effective_ini);
   writeFileAtomically((dir / "run.csv").string(), renderCsv(records));
   if (write_rawlog) {
@@ -149,6 +154,12 @@ void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& 
     writeRunRawlog(tmp, records, effective_ini);
     fs::rename(tmp, dir / "run.rawlog", ec);
     if (ec) throw std::runtime_error((dir / "run.rawlog").string() + ": " + ec.message());
+  }
+  if (write_plots) {
+    const std::string label = fs::path(out_dir).lexically_normal().filename().string();
+    RunTable table = runTableFromRecords(records, label.empty() ? "run" : label);
+    setLimitsFromIni(table, effective_ini);
+    writeRunPlots({table}, (dir / "plots").string());
   }
   // metrics.json last: its presence marks a complete run.
   writeFileAtomically((dir / "metrics.json").string(), metrics.toJson());

@@ -81,3 +81,35 @@ TEST(App, RunWritesResultsAndIsDeterministic) {
 
 }  // namespace
 }  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(App, RunLeavesPlotsAndPlotRecreatesThemFromTheRecordedRun) {
+  const fs::path dir = fs::temp_directory_path() / "agtrack_app_plots";
+  fs::remove_all(dir);
+  ASSERT_EQ(run({"run", "--quiet", "--set", "simulation.duration_s=2", "--set",
+                 "metrics.steady_state_start_s=1", "--out", dir.string()})
+                .code,
+            kExitOk);
+  EXPECT_TRUE(fs::exists(dir / "plots" / "overview.png"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "top_view.png"));
+  const fs::path replot = fs::temp_directory_path() / "agtrack_app_replot";
+  fs::remove_all(replot);
+  const Result from_rawlog = run({"plot", (dir / "run.rawlog").string(), "--out", replot.string()});
+  ASSERT_EQ(from_rawlog.code, kExitOk) << from_rawlog.err;
+  EXPECT_TRUE(fs::exists(replot / "top_view.png"));
+  const Result overlay = run({"plot", dir.string(), dir.string(), "--out", replot.string()});
+  EXPECT_EQ(overlay.code, kExitOk) << overlay.err;
+  EXPECT_NE(overlay.out.find("of 2 run(s)"), std::string::npos);
+}
+
+TEST(App, PlotOfAMissingRunIsAnInputError) {
+  const Result r = run({"plot", "/nonexistent/run"});
+  EXPECT_EQ(r.code, kExitUsage);
+  EXPECT_NE(r.err.find("/nonexistent/run"), std::string::npos) << r.err;
+  EXPECT_EQ(run({"plot"}).code, kExitUsage);
+}
+
+}  // namespace
+}  // namespace agtrack

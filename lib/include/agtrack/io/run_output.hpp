@@ -35,10 +35,12 @@ struct RunFiles {
 /// Renders run.csv for `records`.
 std::string renderCsv(const std::vector<StepRecord>& records);
 
-/// Writes the run into `out_dir` (created if missing). Throws std::runtime_error naming the file.
-/// `effective_ini` goes into config.ini and into the rawlog comment.
+/// Writes the run into `out_dir` (created if missing): config.ini, run.csv, run.rawlog (when
+/// asked), the plots under plots/ (when asked) and metrics.json last. Throws std::runtime_error
+/// naming the file. `effective_ini` goes into config.ini and into the rawlog comment.
 void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& records,
-                     const Metrics& metrics, const std::string& effective_ini, bool write_rawlog);
+                     const Metrics& metrics, const std::string& effective_ini, bool write_rawlog,
+                     bool write_plots = false);
 
 /// Writes `records` as an MRPT observations-only rawlog (see doc/outputs.md for the labels).
 void writeRunRawlog(const std::string& path, const std::vector<StepRecord>& records,
