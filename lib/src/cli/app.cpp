@@ -13,63 +13,20 @@
 #include "agtrack/io/run_plots.hpp"
 #include "agtrack/io/run_table.hpp"
 #include "agtrack/sim/scenario.hpp"
+#include "cli_args.hpp"
 
 namespace agtrack {
 
 namespace {
 
-class UsageError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
-struct RunArgs {
-  std::string config;  // "" = embedded default
-  std::vector<std::string> overrides;
-  std::string out_dir;
-  bool quiet = false;
-};
-
-RunArgs parseRunArgs(const std::vector<std::string>& args) {
-  RunArgs r;
-  for (size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) {
-      if (i + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
-      return args[++i];
-    };
-    if (a == "--set") {
-      r.overrides.push_back(value("--set"));
-    } else if (a.rfind("--set=", 0) == 0) {
-      r.overrides.push_back(a.substr(6));
-    } else if (a == "--out") {
-      r.out_dir = value("--out");
-    } else if (a.rfind("--out=", 0) == 0) {
-      r.out_dir = a.substr(6);
-    } else if (a == "--quiet" || a == "-q") {
-      r.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "' for 'run' (see agtrack --help)");
-    } else if (r.config.empty()) {
-      r.config = a;
-    } else {
-      throw UsageError("'run' takes one CONFIG file, got '" + r.config + "' and '" + a + "'");
-    }
-  }
-  return r;
-}
-
-std::string defaultOutDir(const std::string& config) {
-  const std::string stem =
-      config.empty() ? "default" : std::filesystem::path(config).stem().string();
-  return (std::filesystem::path("results") / stem).string();
-}
+using cli::UsageError;
 
 int runCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const RunArgs ra = parseRunArgs(args);
-  Config config = ra.config.empty() ? Config::embeddedDefault() : Config::fromFile(ra.config);
-  for (const auto& o : ra.overrides) config.set(o);
-  const std::string out_dir = ra.out_dir.empty() ? defaultOutDir(ra.config) : ra.out_dir;
+  const cli::CommandArgs ra = cli::parseCommandArgs(args, "run");
+  const Config config = cli::loadConfig(ra, "run");
+  const std::string out_dir =
+      ra.out_dir.empty() ? cli::defaultOutDir(ra.positional.empty() ? "" : ra.positional.front())
+                         : ra.out_dir;
   int last_decile = -1;
   auto progress = [&](double f) {
     const int decile = static_cast<int>(f * 10.0 + 1e-9);
@@ -97,20 +54,10 @@ int runCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
 
 // agtrack plot RUN [RUN...] [--out DIR]: re-plot recorded runs (overlaid when several).
 int plotCommand(const std::vector<std::string>& args, std::ostream& out) {
-  std::vector<std::string> inputs;
-  std::string out_dir;
-  for (size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--out") {
-      if (i + 1 >= args.size()) throw UsageError("--out needs a value");
-      out_dir = args[++i];
-    } else if (args[i].rfind("--out=", 0) == 0) {
-      out_dir = args[i].substr(6);
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError("unknown option '" + args[i] + "' for 'plot' (see agtrack --help)");
-    } else {
-      inputs.push_back(args[i]);
-    }
-  }
+  const cli::CommandArgs pa = cli::parseCommandArgs(args, "plot");
+  if (!pa.overrides.empty()) throw UsageError("'plot' takes no --set");
+  const std::vector<std::string>& inputs = pa.positional;
+  std::string out_dir = pa.out_dir;
   if (inputs.empty()) throw UsageError("'plot' needs a run folder, run.csv or run.rawlog");
   std::vector<RunTable> runs;
   for (const auto& in : inputs) runs.push_back(readRun(in));
