@@ -1,0 +1,198 @@
+#include "agtrack/sim/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "report_table.hpp"
+
+namespace agtrack {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+// Splits on commas at bracket depth 0; throws on unbalanced brackets.
+std::vector<std::string> splitValues(const std::string& list, const std::string& where) {
+  std::vector<std::string> values;
+  std::string current;
+  int depth = 0;
+  for (const char ch : list) {
+    if (ch == '[') ++depth;
+    if (ch == ']' && --depth < 0) throw ConfigError(where + ": ']' without a matching '['");
+    if (ch == ',' && depth == 0) {
+      values.push_back(trim(current));
+      current.clear();
+    } else {
+      current += ch;
+    }
+  }
+  if (depth != 0) throw ConfigError(where + ": '[' without a matching ']'");
+  values.push_back(trim(current));
+  return values;
+}
+
+std::string valueOf(const std::string& assignment) {
+  return assignment.substr(assignment.find('=') + 1);
+}
+
+void requireSizes(const std::vector<std::vector<std::string>>& assignments,
+                  const std::vector<RunOutcome>& outcomes) {
+  if (assignments.size() != outcomes.size()) {
+    throw std::invalid_argument("sweep table: " + std::to_string(assignments.size()) +
+                                " combinations for " + std::to_string(outcomes.size()) +
+                                " outcomes");
+  }
+}
+
+}  // namespace
+
+GridAxis parseGridAxis(const std::string& text) {
+  const std::string where = "--set-grid '" + text + "'";
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos) {
+    throw ConfigError(where + ": expected section.key=v1,v2,... (no '=')");
+  }
+  GridAxis axis;
+  axis.key = trim(text.substr(0, eq));
+  const std::size_t dot = axis.key.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == axis.key.size() ||
+      axis.key.find_first_of(" \t") != std::string::npos) {
+    throw ConfigError(where + ": the key must be section.key, got '" + axis.key + "'");
+  }
+  axis.values = splitValues(text.substr(eq + 1), where);
+  for (std::size_t i = 0; i < axis.values.size(); ++i) {
+    if (axis.values[i].empty()) {
+      throw ConfigError(where + ": value " + std::to_string(i + 1) + " is empty");
+    }
+    if (std::find(axis.values.begin(), axis.values.begin() + static_cast<long>(i),
+                  axis.values[i]) != axis.values.begin() + static_cast<long>(i)) {
+      throw ConfigError(where + ": value '" + axis.values[i] + "' is listed twice");
+    }
+  }
+  return axis;
+}
+
+std::vector<std::vector<std::string>> gridAssignments(const std::vector<GridAxis>& axes) {
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (axes[a].key == axes[b].key) {
+        throw ConfigError("--set-grid: key '" + axes[a].key + "' is swept twice");
+      }
+    }
+  }
+  std::vector<std::vector<std::string>> out = {{}};
+  for (const auto& axis : axes) {  // each axis multiplies the list; later axes vary faster
+    std::vector<std::vector<std::string>> next;
+    next.reserve(out.size() * axis.values.size());
+    for (const auto& prefix : out) {
+      for (const auto& v : axis.values) {
+        next.push_back(prefix);
+        next.back().push_back(axis.key + "=" + v);
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+std::string describeAssignment(const std::vector<std::string>& assignment) {
+  std::string out;
+  for (const auto& a : assignment) out += (out.empty() ? "" : ", ") + a;
+  return out.empty() ? "(base config)" : out;
+}
+
+std::vector<Config> gridConfigs(const Config& base,
+                                const std::vector<std::vector<std::string>>& assignments) {
+  std::vector<Config> configs;
+  configs.reserve(assignments.size());
+  for (std::size_t i = 0; i < assignments.size(); ++i) {
+    try {
+      Config c = base;
+      for (const auto& a : assignments[i]) c.set(a);
+      buildScenario(c);  // cross-key checks now, not after hours of other runs
+      configs.push_back(std::move(c));
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("sweep combination " + std::to_string(i + 1) + "/" +
+                        std::to_string(assignments.size()) + " (" +
+                        describeAssignment(assignments[i]) + "): " + e.what());
+    }
+  }
+  return configs;
+}
+
+std::vector<bool> paretoFront(const std::vector<std::array<double, 3>>& points) {
+  auto hasNan = [](const std::array<double, 3>& p) {
+    return std::any_of(p.begin(), p.end(), [](double x) { return std::isnan(x); });
+  };
+  auto dominates = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    bool strictly = false;
+    for (int k = 0; k < 3; ++k) {
+      if (a[k] > b[k]) return false;
+      if (a[k] < b[k]) strictly = true;
+    }
+    return strictly;
+  };
+  std::vector<bool> front(points.size(), false);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (hasNan(points[i])) continue;
+    front[i] = std::none_of(points.begin(), points.end(), [&](const auto& other) {
+      return !hasNan(other) && dominates(other, points[i]);
+    });
+  }
+  return front;
+}
+
+std::vector<bool> sweepParetoFront(const std::vector<RunOutcome>& outcomes) {
+  std::vector<std::array<double, 3>> points;
+  points.reserve(outcomes.size());
+  for (const auto& o : outcomes) {
+    points.push_back({metricOrNan(o.metrics, "rms_position_error_m_ss"),
+                      metricOrNan(o.metrics, "control_effort"),
+                      metricOrNan(o.metrics, "solve_time_median_s")});
+  }
+  return paretoFront(points);
+}
+
+std::string sweepMarkdown(const std::vector<GridAxis>& axes,
+                          const std::vector<std::vector<std::string>>& assignments,
+                          const std::vector<RunOutcome>& outcomes) {
+  requireSizes(assignments, outcomes);
+  const std::vector<bool> front = sweepParetoFront(outcomes);
+  std::vector<std::string> header;
+  for (const auto& a : axes) header.push_back(a.key);
+  for (const auto& c : reportColumns()) header.emplace_back(c.md_header);
+  header.emplace_back("pareto");
+  std::string md = markdownRow(header) + markdownSeparator(header.size());
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    std::vector<std::string> row;
+    for (const auto& a : assignments[i]) row.push_back(valueOf(a));
+    for (const auto& c : reportColumns()) row.push_back(markdownCell(outcomes[i].metrics, c));
+    row.emplace_back(front[i] ? "*" : "");
+    md += markdownRow(row);
+  }
+  return md;
+}
+
+std::string sweepCsv(const std::vector<GridAxis>& axes,
+                     const std::vector<std::vector<std::string>>& assignments,
+                     const std::vector<RunOutcome>& outcomes) {
+  requireSizes(assignments, outcomes);
+  const std::vector<bool> front = sweepParetoFront(outcomes);
+  std::string csv;
+  for (const auto& a : axes) csv += csvField(a.key) + ",";
+  for (const auto& c : reportColumns()) csv += std::string(c.metric) + ",";
+  csv += "pareto\n";
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    for (const auto& a : assignments[i]) csv += csvField(valueOf(a)) + ",";
+    for (const auto& c : reportColumns()) csv += csvCell(outcomes[i].metrics, c) + ",";
+    csv += front[i] ? "1\n" : "0\n";
+  }
+  return csv;
+}
+
+}  // namespace agtrack

@@ -1,0 +1,136 @@
+#include "agtrack/sim/variants.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "report_table.hpp"
+
+namespace agtrack {
+
+namespace {
+
+struct Variant {
+  const char* name;
+  std::vector<std::string> overrides;
+};
+
+// Kanayama ignores mpc.model, so its variants leave it as the base config has it.
+const std::vector<Variant>& variantTable() {
+  static const std::vector<Variant> kVariants = {
+      {"mpc_do", {"controller.type=mpc", "mpc.model=unicycle", "observer.enabled=true"}},
+      {"mpc", {"controller.type=mpc", "mpc.model=unicycle", "observer.enabled=false"}},
+      {"polar_mpc_do", {"controller.type=mpc", "mpc.model=polar", "observer.enabled=true"}},
+      {"polar_mpc", {"controller.type=mpc", "mpc.model=polar", "observer.enabled=false"}},
+      {"kanayama", {"controller.type=kanayama", "observer.enabled=false"}},
+      {"kanayama_do", {"controller.type=kanayama", "observer.enabled=true"}},
+  };
+  return kVariants;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+void requireSameLength(const std::vector<std::string>& names,
+                       const std::vector<RunOutcome>& outcomes) {
+  if (names.size() != outcomes.size()) {
+    throw std::invalid_argument("comparison table: " + std::to_string(names.size()) +
+                                " names for " + std::to_string(outcomes.size()) + " outcomes");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> knownVariants() {
+  std::vector<std::string> names;
+  for (const auto& v : variantTable()) names.emplace_back(v.name);
+  return names;
+}
+
+std::vector<std::string> variantOverrides(const std::string& name) {
+  for (const auto& v : variantTable()) {
+    if (name == v.name) return v.overrides;
+  }
+  std::string msg = "unknown controller variant '" + name + "'";
+  const std::string close = closestMatch(name, knownVariants());
+  if (!close.empty()) msg += " (did you mean '" + close + "'?)";
+  throw ConfigError(msg + "; known variants: " + joinNames(knownVariants()));
+}
+
+Config applyVariant(const Config& base, const std::string& name) {
+  Config c = base;
+  for (const auto& o : variantOverrides(name)) c.set(o);
+  return c;
+}
+
+std::vector<std::string> parseVariantList(const std::string& list) {
+  if (trim(list).empty()) {
+    throw ConfigError("empty controller variant list; known variants: " +
+                      joinNames(knownVariants()));
+  }
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', start);
+    const std::string name = trim(list.substr(start, comma - start));
+    if (name.empty()) throw ConfigError("empty entry in controller variant list '" + list + "'");
+    variantOverrides(name);  // throws for an unknown name
+    if (std::find(names.begin(), names.end(), name) != names.end()) {
+      throw ConfigError("controller variant '" + name + "' listed twice in '" + list + "'");
+    }
+    names.push_back(name);
+    if (comma == std::string::npos) return names;
+    start = comma + 1;
+  }
+}
+
+std::string comparisonMarkdown(const std::vector<std::string>& names,
+                               const std::vector<RunOutcome>& outcomes) {
+  requireSameLength(names, outcomes);
+  std::vector<std::size_t> order(names.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&](std::size_t i) {
+    return metricOrNan(outcomes[i].metrics, "rms_position_error_m_ss");
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const double ka = key(a), kb = key(b);
+    if (std::isnan(kb)) return !std::isnan(ka);
+    return !std::isnan(ka) && ka < kb;
+  });
+  std::vector<std::string> header = {"rank", "variant"};
+  for (const auto& c : reportColumns()) header.emplace_back(c.md_header);
+  std::string md = markdownRow(header) + markdownSeparator(header.size());
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    std::vector<std::string> row = {std::to_string(r + 1), names[order[r]]};
+    for (const auto& c : reportColumns())
+      row.push_back(markdownCell(outcomes[order[r]].metrics, c));
+    md += markdownRow(row);
+  }
+  return md;
+}
+
+std::string comparisonCsv(const std::vector<std::string>& names,
+                          const std::vector<RunOutcome>& outcomes) {
+  requireSameLength(names, outcomes);
+  std::string csv = "variant";
+  for (const auto& c : reportColumns()) csv += std::string(",") + c.metric;
+  csv += "\n";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    csv += csvField(names[i]);
+    for (const auto& c : reportColumns()) csv += "," + csvCell(outcomes[i].metrics, c);
+    csv += "\n";
+  }
+  return csv;
+}
+
+}  // namespace agtrack
