@@ -84,24 +84,31 @@ void MonteCarloOptions::validate() const {
   }
 }
 
+Config monteCarloConfig(const Config& base, const MonteCarloOptions& o, int run) {
+  o.validate();
+  if (run < 0 || run >= o.runs) {
+    throw ConfigError("Monte Carlo run " + std::to_string(run + 1) +
+                      " does not exist (runs = " + std::to_string(o.runs) + ")");
+  }
+  const RunDraws d = drawRun(o, run);
+  Config c = base;
+  if (o.pose_offset_m > 0) {
+    c.set("robot.x0=" + number(base.getDouble("robot", "x0") + d.dx));
+    c.set("robot.y0=" + number(base.getDouble("robot", "y0") + d.dy));
+  }
+  if (o.heading_offset_deg > 0) {
+    c.set("robot.theta0_deg=" + number(base.getDouble("robot", "theta0_deg") + d.dtheta_deg));
+  }
+  if (o.random_disturbance_phase) rotateDisturbancePhases(base, d, c);
+  if (o.noise) c.set("simulation.seed=" + std::to_string(d.seed));
+  return c;
+}
+
 std::vector<Config> monteCarloConfigs(const Config& base, const MonteCarloOptions& o) {
   o.validate();
   std::vector<Config> configs;
   configs.reserve(static_cast<std::size_t>(o.runs));
-  for (int i = 0; i < o.runs; ++i) {
-    const RunDraws d = drawRun(o, i);
-    Config c = base;
-    if (o.pose_offset_m > 0) {
-      c.set("robot.x0=" + number(base.getDouble("robot", "x0") + d.dx));
-      c.set("robot.y0=" + number(base.getDouble("robot", "y0") + d.dy));
-    }
-    if (o.heading_offset_deg > 0) {
-      c.set("robot.theta0_deg=" + number(base.getDouble("robot", "theta0_deg") + d.dtheta_deg));
-    }
-    if (o.random_disturbance_phase) rotateDisturbancePhases(base, d, c);
-    if (o.noise) c.set("simulation.seed=" + std::to_string(d.seed));
-    configs.push_back(std::move(c));
-  }
+  for (int i = 0; i < o.runs; ++i) configs.push_back(monteCarloConfig(base, o, i));
   return configs;
 }
 

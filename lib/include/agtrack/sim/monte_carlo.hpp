@@ -30,6 +30,10 @@ struct MonteCarloOptions {
 /// leave their keys untouched.
 std::vector<Config> monteCarloConfigs(const Config& base, const MonteCarloOptions& options);
 
+/// Run `run` (0-based) of monteCarloConfigs alone, e.g. to rerun the worst run with full output.
+/// Throws ConfigError for a run outside [0, options.runs).
+Config monteCarloConfig(const Config& base, const MonteCarloOptions& options, int run);
+
 /// The metrics summarised (the columns of the comparison table plus the disturbance estimation
 /// error), in order.
 std::vector<std::string> monteCarloMetricNames();

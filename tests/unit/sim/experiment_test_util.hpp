@@ -1,0 +1,39 @@
+#pragma once
+// Short runs and error-message checks shared by the experiment tests.
+
+#include <gtest/gtest.h>
+
+#include <initializer_list>
+#include <string>
+
+#include "agtrack/io/config.hpp"
+
+namespace agtrack {
+namespace testing {
+
+/// The default scenario cut to 2 s (100 steps) with timing off, so runs are fast and outputs
+/// bit-identical between identical runs.
+inline Config shortRunConfig() {
+  Config c = Config::embeddedDefault();
+  c.set("simulation.duration_s=2");
+  c.set("metrics.steady_state_start_s=1");
+  c.set("output.record_timing=false");
+  return c;
+}
+
+/// Expects `f` to throw E whose message contains every fragment.
+template <typename E, typename F>
+void expectThrowWith(F&& f, std::initializer_list<const char*> fragments) {
+  try {
+    f();
+    ADD_FAILURE() << "nothing thrown";
+  } catch (const E& e) {
+    const std::string msg = e.what();
+    for (const char* frag : fragments) {
+      EXPECT_NE(msg.find(frag), std::string::npos) << "'" << msg << "' lacks '" << frag << "'";
+    }
+  }
+}
+
+}  // namespace testing
+}  // namespace agtrack
