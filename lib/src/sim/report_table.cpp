@@ -10,12 +10,12 @@ const std::vector<ReportColumn>& reportColumns() {
   // Distances in mm and times in ms in Markdown: the errors of interest are a few mm and the
   // solves a few ms, which read badly as 0.00312 m.
   static const std::vector<ReportColumn> kColumns = {
-      {"rms_position_error_m_ss", "RMS pos. ss [mm]", 1e3, 2},
-      {"rms_position_error_m", "RMS pos. [mm]", 1e3, 2},
-      {"max_position_error_m_ss", "max pos. ss [mm]", 1e3, 2},
-      {"max_position_error_m", "max pos. [mm]", 1e3, 2},
-      {"rms_lateral_error_m_ss", "RMS lat. ss [mm]", 1e3, 2},
-      {"rms_heading_error_rad_ss", "RMS heading ss [mrad]", 1e3, 2},
+      {"rms_position_error_m_ss", "RMS pos. ss [mm]", 1e3, 3},
+      {"rms_position_error_m", "RMS pos. [mm]", 1e3, 3},
+      {"max_position_error_m_ss", "max pos. ss [mm]", 1e3, 3},
+      {"max_position_error_m", "max pos. [mm]", 1e3, 3},
+      {"rms_lateral_error_m_ss", "RMS lat. ss [mm]", 1e3, 3},
+      {"rms_heading_error_rad_ss", "RMS heading ss [mrad]", 1e3, 3},
       {"control_effort", "effort [int v^2+w^2 dt]", 1.0, 4},
       {"slack_active_steps", "slack steps", 1.0, 0},
       {"fallback_steps", "fallback steps", 1.0, 0},

@@ -140,7 +140,8 @@ TEST(Summarize, MeanSampleStdAndWorstOfKnownValues) {
   EXPECT_TRUE(std::isnan(missing.mean));
   EXPECT_EQ(missing.worst_run, -1);
   const std::string md = monteCarloMarkdown(s);
-  EXPECT_NE(md.find("| RMS pos. ss [mm] | 3 | 2.00 | 1.00 | 3.00 | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| RMS pos. ss [mm] | 3 | 2.000 | 1.000 | 3.000 | 2 |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("| RMS pos. [mm] | 0 | n/a | n/a | n/a | n/a |"), std::string::npos) << md;
   EXPECT_NE(monteCarloCsv(s).find("rms_position_error_m_ss,3,0.002,0.001,0.003,2\n"),
             std::string::npos)

@@ -118,8 +118,8 @@ TEST(SweepTables, KeysLeadAndTheParetoRowsAreMarked) {
   const std::vector<RunOutcome> outcomes = {outcome(0.002, 1.0, 0.001), outcome(0.003, 2.0, 0.002)};
   const std::string md = sweepMarkdown(axes, assignments, outcomes);
   EXPECT_EQ(md.rfind("| mpc.horizon | RMS pos. ss [mm] |", 0), 0u) << md;
-  EXPECT_NE(md.find("| 5 | 2.00 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 1.000 | n/a | * |\n| 8 | 3.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 5 | 2.000 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1.000 | n/a | * |\n| 8 | 3.000 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 2.000 | n/a |  |\n"), std::string::npos) << md;
   const std::string csv = sweepCsv(axes, assignments, outcomes);
   std::istringstream in(csv);

@@ -93,9 +93,9 @@ TEST(ComparisonMarkdown, RowsAreRankedBySteadyStateErrorMissingLast) {
   const auto md = lines(comparisonMarkdown(names, outcomes));
   ASSERT_EQ(md.size(), 6u);
   EXPECT_NE(md[0].find("| rank | variant | RMS pos. ss [mm] |"), std::string::npos) << md[0];
-  EXPECT_EQ(md[2].rfind("| 1 | b | 2.00 | n/a |", 0), 0u) << md[2];
-  EXPECT_EQ(md[3].rfind("| 2 | d | 3.00 |", 0), 0u) << md[3];
-  EXPECT_EQ(md[4].rfind("| 3 | a | 5.00 |", 0), 0u) << md[4];
+  EXPECT_EQ(md[2].rfind("| 1 | b | 2.000 | n/a |", 0), 0u) << md[2];
+  EXPECT_EQ(md[3].rfind("| 2 | d | 3.000 |", 0), 0u) << md[3];
+  EXPECT_EQ(md[4].rfind("| 3 | a | 5.000 |", 0), 0u) << md[4];
   EXPECT_EQ(md[5].rfind("| 4 | c | n/a |", 0), 0u) << md[5];
   EXPECT_NE(md[2].find("| 0.0123 |"), std::string::npos) << md[2];
 }
