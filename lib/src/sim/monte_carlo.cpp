@@ -66,8 +66,12 @@ void rotateDisturbancePhases(const Config& base, const RunDraws& d, Config& c) {
   }
 }
 
+// Means and spreads of step counts are fractional: one decimal more than the count itself.
 std::string stat(double v, const ReportColumn* column) {
-  return column ? formatMarkdownValue(v, *column) : formatMarkdownValue(v, {"", "", 1.0, 6});
+  if (!column) return formatMarkdownValue(v, {"", "", 1.0, 6});
+  ReportColumn c = *column;
+  if (c.md_decimals == 0) c.md_decimals = 1;
+  return formatMarkdownValue(v, c);
 }
 
 }  // namespace

@@ -150,3 +150,18 @@ TEST(Summarize, MeanSampleStdAndWorstOfKnownValues) {
 
 }  // namespace
 }  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(MonteCarloMarkdown, StepCountStatisticsKeepOneDecimal) {
+  std::vector<RunOutcome> outcomes(3);
+  const double steps[] = {1, 2, 4};
+  for (int i = 0; i < 3; ++i) outcomes[i].metrics.add("slack_active_steps", steps[i]);
+  const std::string md = monteCarloMarkdown(summarize(outcomes));
+  // mean 7/3, sample std sqrt(7/3) = 1.53, worst 4 (run 3).
+  EXPECT_NE(md.find("| slack steps | 3 | 2.3 | 1.5 | 4.0 | 3 |"), std::string::npos) << md;
+}
+
+}  // namespace
+}  // namespace agtrack
