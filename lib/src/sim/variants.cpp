@@ -73,6 +73,21 @@ Config applyVariant(const Config& base, const std::string& name) {
   return c;
 }
 
+std::vector<Config> variantConfigs(const Config& base, const std::vector<std::string>& names) {
+  std::vector<Config> configs;
+  configs.reserve(names.size());
+  for (const auto& name : names) {
+    Config c = applyVariant(base, name);  // an unknown name already names itself
+    try {
+      buildScenario(c);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("controller variant '" + name + "': " + e.what());
+    }
+    configs.push_back(std::move(c));
+  }
+  return configs;
+}
+
 std::vector<std::string> parseVariantList(const std::string& list) {
   if (trim(list).empty()) {
     throw ConfigError("empty controller variant list; known variants: " +

@@ -56,6 +56,24 @@ TEST(ApplyVariant, UnknownNameListsTheKnownOnes) {
                                 "mpc_do, mpc, polar_mpc_do", "kanayama_do"});
 }
 
+TEST(VariantConfigs, VariantTheBaseCannotRunIsNamedBeforeAnythingRuns) {
+  Config base = Config::embeddedDefault();
+  base.set("disturbance.enabled=false");
+  for (int b = 1; b <= 6; ++b) {  // no blocks left: nothing for the observer to model
+    for (const char* stem : {"z", "m", "zeta0_"})
+      base.set("disturbance." + std::string(stem) + std::to_string(b) + "=");
+  }
+  const auto ok = variantConfigs(base, {"mpc", "kanayama"});
+  ASSERT_EQ(ok.size(), 2u);
+  EXPECT_EQ(ok[1].getString("controller", "type"), "kanayama");
+  expectThrowWith<ConfigError>(
+      [&] {
+        variantConfigs(base, {"mpc", "kanayama_do"});
+      },
+      {"controller variant 'kanayama_do'", "[observer] enabled = true"});
+  expectThrowWith<ConfigError>([&] { variantConfigs(base, {"pid"}); }, {"'pid'"});
+}
+
 TEST(ParseVariantList, SplitsOnCommasAndTrimsSpaces) {
   EXPECT_EQ(parseVariantList("mpc_do, kanayama ,polar_mpc"),
             (std::vector<std::string>{"mpc_do", "kanayama", "polar_mpc"}));

@@ -15,6 +15,9 @@ namespace agtrack {
 /// components from its own Config, so the outcomes do not depend on the thread count or on the
 /// order in which the runs finish.
 ///
+/// Runs share the cores, so measured solve times (solve_time_*) of a parallel batch are
+/// inflated by contention; compare timings with threads = 1.
+///
 /// `progress` (may be empty) is called once per finished run with (finished runs, total), from a
 /// worker thread but never concurrently, with `done` strictly increasing.
 ///

@@ -22,6 +22,11 @@ std::vector<std::string> variantOverrides(const std::string& name);
 /// `base` with the preset's overrides applied.
 Config applyVariant(const Config& base, const std::string& name);
 
+/// One config per name (applyVariant), each scenario built once before anything runs, so a
+/// variant the base config cannot support (e.g. an observer without disturbance blocks) fails
+/// at once. Throws ConfigError naming the variant.
+std::vector<Config> variantConfigs(const Config& base, const std::vector<std::string>& names);
+
 /// "a,b,c" (spaces around names ignored) -> names, each checked with variantOverrides. Throws
 /// ConfigError for an empty list, an empty entry, an unknown name or a duplicate.
 std::vector<std::string> parseVariantList(const std::string& list);
