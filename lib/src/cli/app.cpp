@@ -14,6 +14,7 @@
 #include "agtrack/io/run_table.hpp"
 #include "agtrack/sim/scenario.hpp"
 #include "cli_args.hpp"
+#include "experiments.hpp"
 
 namespace agtrack {
 
@@ -88,6 +89,21 @@ Usage:
       Re-create the plots of recorded runs from a run folder, its run.csv or its
       run.rawlog, without simulating. Several runs are overlaid with a legend.
       Default DIR: <first RUN folder>/plots.
+  agtrack compare [CONFIG] [--variants a,b,...] [--set k=v]... [--out DIR] [--threads N]
+      Run controller variants on exactly the same reference, disturbance and initial
+      state: mpc_do, mpc, polar_mpc_do, polar_mpc, kanayama, kanayama_do (default: all).
+      Writes comparison.md, comparison.csv, one folder per variant and overlay plots
+      in DIR/plots (default DIR: results/compare_<CONFIG name>).
+  agtrack sweep [CONFIG] --set-grid section.key=v1,v2,... [--set-grid ...] [--set k=v]...
+                [--out DIR] [--threads N]
+      Run the Cartesian product of the grids; writes sweep.md, sweep.csv and pareto.png
+      (error vs control effort vs solve time; default DIR: results/sweep_<CONFIG name>).
+  agtrack montecarlo [CONFIG] [--runs N] [--seed S] [--pose-offset-m M]
+                     [--heading-offset-deg D] [--random-phase] [--noise] [--threads N]
+      N runs (default 20) with seeded random initial-pose offsets (std 0.05 m, 5 deg by
+      default), disturbance phases and noise seeds; mean, std and worst per metric in
+      montecarlo.md / montecarlo.csv, per run in montecarlo_runs.csv. The tables do not
+      depend on the thread count (default: one per core). Progress bar on stderr.
   agtrack options
       Print the reference of every configuration option (Markdown).
   agtrack columns
@@ -113,6 +129,9 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
     }
     if (cmd == "run") return runCommand(args, out, err);
     if (cmd == "plot") return plotCommand(args, out);
+    if (cmd == "compare") return cli::compareCommand(args, out, err);
+    if (cmd == "sweep") return cli::sweepCommand(args, out, err);
+    if (cmd == "montecarlo") return cli::monteCarloCommand(args, out, err);
     if (cmd == "options") {
       out << optionsReferenceMarkdown();
       return kExitOk;

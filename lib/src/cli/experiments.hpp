@@ -1,0 +1,14 @@
+#pragma once
+// The experiment commands of the CLI (private).
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace agtrack::cli {
+
+int compareCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int sweepCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int monteCarloCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace agtrack::cli
