@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 
 #include "report_table.hpp"
@@ -69,8 +70,8 @@ GridAxis parseGridAxis(const std::string& text) {
     if (axis.values[i].empty()) {
       throw ConfigError(where + ": value " + std::to_string(i + 1) + " is empty");
     }
-    if (std::find(axis.values.begin(), axis.values.begin() + static_cast<long>(i),
-                  axis.values[i]) != axis.values.begin() + static_cast<long>(i)) {
+    const auto earlier_end = axis.values.begin() + static_cast<std::ptrdiff_t>(i);
+    if (std::find(axis.values.begin(), earlier_end, axis.values[i]) != earlier_end) {
       throw ConfigError(where + ": value '" + axis.values[i] + "' is listed twice");
     }
   }
