@@ -19,6 +19,7 @@ if(AGTRACK_WERROR)
   target_compile_options(agtrack_warnings INTERFACE -Werror)
 endif()
 
+find_package(Threads REQUIRED)  # batch runs (compare, sweep, Monte Carlo)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
 # Debian ships OpenCVConfig.cmake only in the libopencv-dev metapackage (all of OpenCV); the

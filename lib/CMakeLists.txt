@@ -16,7 +16,7 @@ target_include_directories(agtrack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(agtrack PUBLIC AGTRACK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(agtrack
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE agtrack_warnings NLopt::nlopt ${OpenCV_LIBS}
           mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
           mrpt::system)
