@@ -1,4 +1,3 @@
-#include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/math/TPose2D.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -6,12 +5,12 @@
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose2D.h>
-#include <mrpt/serialization/CArchive.h>
 
 #include <map>
 #include <stdexcept>
 
 #include "agtrack/io/path_loader.hpp"
+#include "rawlog_stream.hpp"
 
 namespace agtrack {
 
@@ -28,15 +27,6 @@ struct Streams {
   mrpt::poses::CPose2D odo_pose;
   double pending_sf_time = -1.0;  // action without timestamp: take the next frame's time
 };
-
-// MRPT exceptions carry a banner, "Message: ...", a location and a backtrace: keep the message.
-std::string mrptMessage(const std::string& s) {
-  const auto m = s.find("Message:");
-  const std::string line = m == std::string::npos ? s : s.substr(m + 8);
-  const auto b = line.find_first_not_of(' ');
-  const std::string rest = b == std::string::npos ? line : line.substr(b);
-  return rest.substr(0, rest.find('\n'));
-}
 
 void addPose(LoadedPath& p, double t, double x, double y, double z, double phi, size_t entry) {
   p.samples.push_back({t, x, y, z});
@@ -86,23 +76,7 @@ std::string labelList(const Streams& s) {
 }
 
 void readAll(const std::string& path, const PathLoadOptions& options, Streams& s) {
-  mrpt::io::CFileGZInputStream file;
-  if (!file.open(path)) throw DataError(path + ": cannot open rawlog");
-  auto archive = mrpt::serialization::archiveFrom(file);
-  for (size_t entry = 0;; ++entry) {
-    const uint64_t start = file.getPosition();
-    CSerializable::Ptr obj;
-    try {
-      obj = archive.ReadObject();
-    } catch (const mrpt::serialization::CExceptionEOF&) {
-      if (file.getPosition() == start) break;  // clean end between entries
-      throw DataError(path + ": rawlog entry " + std::to_string(entry) +
-                      " is truncated (file ends inside it)");
-    } catch (const std::exception& e) {
-      throw DataError(path + ": rawlog entry " + std::to_string(entry) +
-                      " cannot be read (corrupt or truncated file): " + mrptMessage(e.what()));
-    }
-    if (!obj) continue;
+  forEachRawlogEntry(path, [&](const CSerializable::Ptr& obj, size_t entry) {
     if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj)) {
       takeAction(*acts, entry, s);
     } else if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj)) {
@@ -111,7 +85,7 @@ void readAll(const std::string& path, const PathLoadOptions& options, Streams& s
       takeObservation(obj, entry, s);
     }
     if (options.progress && entry % 5000 == 4999) options.progress(entry + 1);
-  }
+  });
 }
 
 }  // namespace

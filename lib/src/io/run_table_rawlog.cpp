@@ -1,10 +1,8 @@
 // run.rawlog back into columns: one stream per sensor label, lined up by time stamp.
 
-#include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CObservationComment.h>
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CObservationRobotPose.h>
-#include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +12,7 @@
 #include "agtrack/io/run_output.hpp"
 #include "agtrack/io/run_table.hpp"
 #include "agtrack/model/tracking_error.hpp"
+#include "rawlog_stream.hpp"
 
 namespace agtrack {
 
@@ -72,27 +71,9 @@ void takeObject(const CSerializable::Ptr& obj, size_t entry, Streams& s) {
 }
 
 Streams readStreams(const std::string& path) {
-  mrpt::io::CFileGZInputStream file;
-  if (!file.open(path)) throw DataError(path + ": cannot open rawlog");
-  auto archive = mrpt::serialization::archiveFrom(file);
   Streams s;
-  for (size_t entry = 0;; ++entry) {
-    const uint64_t start = file.getPosition();
-    CSerializable::Ptr obj;
-    try {
-      obj = archive.ReadObject();
-    } catch (const mrpt::serialization::CExceptionEOF&) {
-      if (file.getPosition() == start) break;  // clean end between entries
-      throw DataError(path + ": rawlog entry " + std::to_string(entry) +
-                      " is truncated (file ends inside it)");
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      throw DataError(
-          path + ": rawlog entry " + std::to_string(entry) +
-          " cannot be read (corrupt or truncated file): " + what.substr(0, what.find('\n')));
-    }
-    if (obj) takeObject(obj, entry, s);
-  }
+  forEachRawlogEntry(
+      path, [&](const CSerializable::Ptr& obj, size_t entry) { takeObject(obj, entry, s); });
   return s;
 }
 
