@@ -23,44 +23,44 @@ Eigen::Vector2d limitsOr(const Config& c, const char* key, double sign) {
 
 MpcOptions mpcOptionsFromConfig(const Config& c) {
   MpcOptions o;
-  const std::string get = "mpc";
-  o.model = pick<MpcModel>(c.getString(get, "model"),
+  const std::string sec = "mpc";
+  o.model = pick<MpcModel>(c.getString(sec, "model"),
                            {{"unicycle", MpcModel::kUnicycle}, {"polar", MpcModel::kPolar}});
-  o.horizon = c.getInt(get, "horizon");
-  o.dt_pred = c.getDouble(get, "dt_pred_s");
-  o.V = c.getMatrix(get, "v");
-  o.terminal_factor = c.getDouble(get, "terminal_factor");
-  o.Y = c.getMatrix(get, "y");
-  o.W = c.getMatrix(get, "w");
+  o.horizon = c.getInt(sec, "horizon");
+  o.dt_pred = c.getDouble(sec, "dt_pred_s");
+  o.V = c.getMatrix(sec, "v");
+  o.terminal_factor = c.getDouble(sec, "terminal_factor");
+  o.Y = c.getMatrix(sec, "y");
+  o.W = c.getMatrix(sec, "w");
   o.u_min = limitsOr(c, "u_min", -1.0);
   o.u_max = limitsOr(c, "u_max", 1.0);
-  o.du_min = c.getVector(get, "du_min");
-  o.du_max = c.getVector(get, "du_max");
-  o.c_min = c.getVector(get, "c_min");
-  o.c_max = c.getVector(get, "c_max");
-  o.state_bounds = c.getBool(get, "state_bounds");
-  o.p_min = c.getVector(get, "p_min");
-  o.p_max = c.getVector(get, "p_max");
+  o.du_min = c.getVector(sec, "du_min");
+  o.du_max = c.getVector(sec, "du_max");
+  o.c_min = c.getVector(sec, "c_min");
+  o.c_max = c.getVector(sec, "c_max");
+  o.state_bounds = c.getBool(sec, "state_bounds");
+  o.p_min = c.getVector(sec, "p_min");
+  o.p_max = c.getVector(sec, "p_max");
   o.formulation = pick<MpcFormulation>(
-      c.getString(get, "formulation"),
+      c.getString(sec, "formulation"),
       {{"reduced", MpcFormulation::kReduced}, {"literal", MpcFormulation::kLiteral}});
   o.algorithm =
-      pick<MpcAlgorithm>(c.getString(get, "algorithm"), {{"slsqp", MpcAlgorithm::kSlsqp},
+      pick<MpcAlgorithm>(c.getString(sec, "algorithm"), {{"slsqp", MpcAlgorithm::kSlsqp},
                                                          {"mma", MpcAlgorithm::kMma},
                                                          {"ccsaq", MpcAlgorithm::kCcsaq},
                                                          {"auglag", MpcAlgorithm::kAuglag},
                                                          {"lbfgs", MpcAlgorithm::kLbfgs}});
-  o.precondition = c.getBool(get, "precondition");
-  o.gradient = pick<MpcGradient>(c.getString(get, "gradient"),
+  o.precondition = c.getBool(sec, "precondition");
+  o.gradient = pick<MpcGradient>(c.getString(sec, "gradient"),
                                  {{"analytic", MpcGradient::kAnalytic},
                                   {"finite_difference", MpcGradient::kFiniteDifference}});
-  o.xtol_rel = c.getDouble(get, "xtol_rel");
-  o.ftol_rel = c.getDouble(get, "ftol_rel");
-  o.max_evaluations = c.getInt(get, "max_evaluations");
-  o.max_solve_time_s = c.getDouble(get, "max_solve_time_s");
-  o.warm_start = c.getBool(get, "warm_start");
+  o.xtol_rel = c.getDouble(sec, "xtol_rel");
+  o.ftol_rel = c.getDouble(sec, "ftol_rel");
+  o.max_evaluations = c.getInt(sec, "max_evaluations");
+  o.max_solve_time_s = c.getDouble(sec, "max_solve_time_s");
+  o.warm_start = c.getBool(sec, "warm_start");
   o.integration =
-      pick<Integration>(c.getString(get, "integration"),
+      pick<Integration>(c.getString(sec, "integration"),
                         {{"euler", Integration::kEuler}, {"exact_arc", Integration::kExactArc}});
   try {
     o.validate(c.getDouble("simulation", "period_s"));
