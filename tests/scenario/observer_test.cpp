@@ -58,3 +58,29 @@ TEST(ObserverScenario, PoseNoiseIsSeededAndMeasuredPoseDiffers) {
 
 }  // namespace
 }  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(ObserverScenario, RecordsTheObserverInternalsPerStep) {
+  Config c = Config::embeddedDefault();
+  c.set("simulation.duration_s=4");
+  c.set("metrics.steady_state_start_s=2");
+  const RunOutcome run = runScenario(c);
+  const StepRecord& last = run.records.back();
+  EXPECT_EQ(last.diagnostics.harmonics, 6);
+  EXPECT_GT(last.diagnostics.gain_norm, 0.0);
+  // d_hat is M zeta_hat: the recorded state explains the recorded estimate.
+  const Config& cfg = c;
+  const DisturbanceOptions d = disturbanceFromConfig(cfg, 0.02);
+  double m_zeta = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    m_zeta += d.blocks[static_cast<size_t>(i)].M(0) * last.diagnostics.zeta_hat[2 * i] +
+              d.blocks[static_cast<size_t>(i)].M(1) * last.diagnostics.zeta_hat[2 * i + 1];
+  }
+  EXPECT_NEAR(m_zeta, last.diagnostics.d_hat, 1e-12);
+  EXPECT_GT(last.diagnostics.innovation.head<2>().norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace agtrack

@@ -1,5 +1,6 @@
 #include "agtrack/control/hybrid.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "agtrack/model/polar.hpp"
@@ -28,12 +29,26 @@ HybridController::HybridController(std::unique_ptr<Controller> feedback,
 
 std::string HybridController::name() const { return feedback_->name() + (observer_ ? "+do" : ""); }
 
+void HybridController::recordObserver(ControlDiagnostics& diag) const {
+  const Eigen::VectorXd& z = observer_->stateEstimate();
+  const int n = std::min<int>(static_cast<int>(z.size()), 2 * kMaxHarmonics);
+  diag.harmonics = n / 2;
+  for (int i = 0; i < n; ++i) diag.zeta_hat[static_cast<size_t>(i)] = z(i);
+  diag.gain_norm = observer_->gainNorm();
+  if (options_.model == ObserverModel::kUnicycle) {
+    diag.innovation = innovation3_;
+  } else {
+    diag.innovation << innovation2_, 0.0;
+  }
+}
+
 Twist2 HybridController::compute(const ControlContext& ctx, ControlDiagnostics& diag) {
   const Twist2 u_m = feedback_->compute(ctx, diag);
   Twist2 u_d = Twist2::Zero();
   if (observer_) {
     const double d_hat = observer_->estimate();  // predicted d(k) from the update at k-1
     diag.d_hat = d_hat;
+    recordObserver(diag);
     if (options_.channel == DisturbanceChannel::kVelocity) {
       u_d = velocityFeedforward(options_.B_u, d_hat);
     } else {

@@ -3,12 +3,13 @@
 
 #include <vector>
 
+#include "agtrack/control/controller.hpp"
 #include "agtrack/io/options.hpp"
 
 namespace agtrack {
 
 /// Harmonic blocks a config may define ([disturbance] Z1..Z12, ...).
-inline constexpr int kMaxHarmonicBlocks = 12;
+inline constexpr int kMaxHarmonicBlocks = kMaxHarmonics;
 
 std::vector<OptionDef> buildOptionTable();
 

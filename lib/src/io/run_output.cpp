@@ -56,6 +56,14 @@ std::vector<CsvColumn> buildColumns() {
       col("theta_meas", "measured heading [rad]", [](R r) { return r.measured(2); }),
       col("ff_guarded", "1 when the polar feed-forward dropped its e term",
           [](R r) { return r.diagnostics.feedforward_guarded; }),
+      col("gain_norm", "observer gain norm of the update behind d_hat",
+          [](R r) { return r.diagnostics.gain_norm; }),
+      col("innovation_1", "observer innovation y (unicycle: x; polar: e) of that update",
+          [](R r) { return r.diagnostics.innovation(0); }),
+      col("innovation_2", "observer innovation (unicycle: y; polar: theta_e)",
+          [](R r) { return r.diagnostics.innovation(1); }),
+      col("innovation_3", "observer innovation (unicycle: theta; polar: 0)",
+          [](R r) { return r.diagnostics.innovation(2); }),
       col("u_m_v", "feedback part u_m, linear [m/s]",
           [](R r) { return r.diagnostics.u_feedback(0); }),
       col("u_m_w", "feedback part u_m, angular [rad/s]",
@@ -86,6 +94,18 @@ const std::vector<CsvColumn>& csvColumns() {
   return kColumns;
 }
 
+std::vector<CsvColumn> csvColumnsFor(const std::vector<StepRecord>& records) {
+  std::vector<CsvColumn> cols = csvColumns();
+  const int n = records.empty() ? 0 : records.front().diagnostics.harmonics;
+  for (int i = 0; i < 2 * n; ++i) {
+    const std::string name = "zeta_hat_" + std::to_string(i / 2 + 1) + (i % 2 == 0 ? "_a" : "_b");
+    cols.push_back({name, "observer state estimate", [i](const StepRecord& r) {
+                      return r.diagnostics.zeta_hat[static_cast<size_t>(i)];
+                    }});
+  }
+  return cols;
+}
+
 std::string csvColumnsMarkdown() {
   std::string md =
       "# run.csv columns\n\n"
@@ -96,11 +116,14 @@ std::string csvColumnsMarkdown() {
   for (const auto& c : csvColumns()) {
     md += "| " + std::to_string(++i) + " | `" + c.name + "` | " + c.help + " |\n";
   }
+  md +=
+      "| ... | `zeta_hat_<i>_a`, `zeta_hat_<i>_b` | the observer's estimate of harmonic block i "
+      "(i = 1..N), last, only when the observer runs |\n";
   return md;
 }
 
 std::string renderCsv(const std::vector<StepRecord>& records) {
-  const auto& cols = csvColumns();
+  const auto cols = csvColumnsFor(records);
   std::string out;
   out.reserve(records.size() * cols.size() * 12);
   for (size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + cols[i].name;

@@ -130,7 +130,7 @@ void RunTable::addColumn(const std::string& name, std::vector<double> values) {
 RunTable runTableFromRecords(const std::vector<StepRecord>& records, const std::string& label) {
   RunTable table;
   table.label = label;
-  for (const auto& column : csvColumns()) {
+  for (const auto& column : csvColumnsFor(records)) {
     std::vector<double> values;
     values.reserve(records.size());
     for (const auto& r : records) values.push_back(column.value(r));

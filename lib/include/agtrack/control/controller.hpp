@@ -1,6 +1,7 @@
 #pragma once
 // The controller interface of the closed loop: one call per control period.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct ControlContext {
   Twist2 last_command = Twist2::Zero();       ///< command applied at step k-1
 };
 
+/// Harmonic blocks whose estimates a step record can hold ([disturbance] z1..z12).
+inline constexpr int kMaxHarmonics = 12;
+
 /// Per-step diagnostics every controller fills (zeros where a field does not apply).
 struct ControlDiagnostics {
   Twist2 u_feedback = Twist2::Zero();     ///< u_m: the feedback part
@@ -32,6 +36,11 @@ struct ControlDiagnostics {
   Twist2 slack = Twist2::Zero();     ///< relaxing factor gamma(k|k)
   int fallback_rung = 0;             ///< 0 = none
   bool feedforward_guarded = false;  ///< polar feed-forward dropped its e term (|cos alpha| small)
+  // Observer internals of the update that produced d_hat (the one at the previous step).
+  int harmonics = 0;                                     ///< N blocks estimated (0 = no observer)
+  std::array<double, 2 * kMaxHarmonics> zeta_hat{};      ///< [zeta_hat_1; ...; zeta_hat_N]
+  double gain_norm = 0.0;                                ///< Frobenius norm of L(k-1)
+  Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  ///< y(k-1) (2 entries for polar)
 };
 
 class Controller {

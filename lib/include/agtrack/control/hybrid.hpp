@@ -37,6 +37,8 @@ class HybridController final : public Controller {
   std::string name() const override;
 
  private:
+  void recordObserver(ControlDiagnostics& diagnostics) const;
+
   std::unique_ptr<Controller> feedback_;
   std::optional<HarmonicObserver> observer_;
   CompensationOptions options_;

@@ -19,6 +19,8 @@ struct CsvColumn {
 
 /// The run.csv columns in order. The first 11 are fixed: t,x,y,theta,x_r,y_r,theta_r,v_r,w_r,v,w.
 const std::vector<CsvColumn>& csvColumns();
+/// csvColumns() plus, when the run has an observer, zeta_hat_<i>_a/_b for its N blocks (last).
+std::vector<CsvColumn> csvColumnsFor(const std::vector<StepRecord>& records);
 
 /// The column reference (Markdown table) generated from csvColumns().
 std::string csvColumnsMarkdown();
