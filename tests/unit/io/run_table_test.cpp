@@ -58,9 +58,11 @@ void expectDataError(const std::function<void()>& f, const std::vector<std::stri
 TEST(RunTable, FromRecordsHasTheCsvColumnsAndValues) {
   const auto& records = writtenRun().records;
   const RunTable table = runTableFromRecords(records, "sim");
-  ASSERT_EQ(table.columns.size(), csvColumns().size());
-  for (size_t c = 0; c < csvColumns().size(); ++c)
-    EXPECT_EQ(table.columns[c], csvColumns()[c].name);
+  const auto columns = csvColumnsFor(records);
+  ASSERT_EQ(table.columns.size(), columns.size());
+  ASSERT_EQ(columns.size(), csvColumns().size() + 12);  // + zeta_hat of the 6 paper blocks
+  for (size_t c = 0; c < columns.size(); ++c) EXPECT_EQ(table.columns[c], columns[c].name);
+  EXPECT_EQ(table.columns.back(), "zeta_hat_6_b");
   ASSERT_EQ(table.rows(), records.size());
   EXPECT_EQ(records.size(), 150u);
   EXPECT_EQ(table.col("x")[10], records[10].pose(0));
@@ -86,7 +88,7 @@ TEST(RunTable, CsvReadBackMatchesTheRecords) {
   const RunTable table = readRunCsv((run.dir / "run.csv").string());
   EXPECT_EQ(table.label, "sim_run");
   ASSERT_EQ(table.rows(), run.records.size());
-  EXPECT_EQ(table.columns.size(), csvColumns().size());
+  EXPECT_EQ(table.columns.size(), csvColumnsFor(run.records).size());
   for (size_t k = 0; k < run.records.size(); k += 7) {
     const auto& r = run.records[k];
     // run.csv prints 10 significant digits.
