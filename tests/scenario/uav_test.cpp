@@ -73,3 +73,21 @@ TEST(UavScenario, FastFlightIsReportedInfeasibleAndRetimingFixesIt) {
 
 }  // namespace
 }  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(UavScenario, WindNeedsOneFrequencyPerAmplitudeRow) {
+  Config c = shipped("quadrotor_circle.ini");
+  c.set("uav.wind_omega_radps=[1]");
+  try {
+    buildScenario(c);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("wind_amplitude_n has 2 rows"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace agtrack

@@ -310,9 +310,11 @@ void addUavAirframe(std::vector<OptionDef>& t) {
                        "integration rate)"));
   t.push_back(
       choice("uav", "yaw", "fixed", "yaw: fixed (0) or face_travel", {"fixed", "face_travel"}));
-  t.push_back(vec("uav", "wind_amplitude_n", "[0 0 0]",
-                  "harmonic wind force amplitude per axis [N] (eq. 14 style)", 3));
-  t.push_back(number("uav", "wind_omega_radps", "0.5", "harmonic wind frequency [rad/s]", 0));
+  t.push_back(mat("uav", "wind_amplitude_n", "[0 0 0]",
+                  "harmonic wind force amplitudes [N]: one row x y z per harmonic", 0, 3));
+  t.push_back(vec("uav", "wind_omega_radps", "[0.5]",
+                  "harmonic wind frequencies [rad/s], one per row of wind_amplitude_n", 0));
+  t.back().min = 0;
   t.push_back(vec("uav", "wind_noise_std_n", "[0 0 0]", "white wind force std per axis [N]", 3));
   t.back().min = 0;
 }

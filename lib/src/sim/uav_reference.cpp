@@ -57,11 +57,19 @@ FlightOptions flightOptionsFromConfig(const Config& c, double duration_s) {
   f.seed = static_cast<unsigned>(c.getInt("simulation", "seed"));
   f.max_tilt_deg = c.getDouble("uav", "max_tilt_deg");
   f.yaw_mode = c.getString("uav", "yaw") == "fixed" ? YawMode::kFixed : YawMode::kFaceTravel;
-  const Eigen::Vector3d amp = c.getVector("uav", "wind_amplitude_n");
-  if (amp.norm() > 0) {
+  // Multi-harmonic wind (eq. 14 style): one row of amplitudes per frequency.
+  const Eigen::MatrixXd amp = c.getMatrix("uav", "wind_amplitude_n");
+  const Eigen::VectorXd omega = c.getVector("uav", "wind_omega_radps");
+  if (amp.rows() != omega.size()) {
+    throw ConfigError(c.source() + " [uav] wind_amplitude_n has " + std::to_string(amp.rows()) +
+                      " rows but wind_omega_radps " + std::to_string(omega.size()) +
+                      " frequencies: give one frequency per row");
+  }
+  for (Eigen::Index i = 0; i < amp.rows(); ++i) {
+    if (amp.row(i).norm() == 0.0) continue;
     WindHarmonic h;
-    h.amplitude_n = amp;
-    h.omega_rad_s = c.getDouble("uav", "wind_omega_radps");
+    h.amplitude_n = amp.row(i).transpose();
+    h.omega_rad_s = omega(i);
     f.wind.harmonics.push_back(h);
   }
   f.wind.noise_std_n = c.getVector("uav", "wind_noise_std_n");
@@ -95,6 +103,8 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
     so.stop_speed = c.getDouble("reference", "stop_speed_mps");
     return std::make_unique<SampledReference>(
         log.positions, so, "quadrotor " + mission.describe() + ", ground projection");
+  } catch (const ConfigError&) {
+    throw;  // already names the config
   } catch (const std::invalid_argument& e) {
     throw ConfigError(c.source() + ": " + e.what());
   }
