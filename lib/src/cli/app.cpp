@@ -99,11 +99,15 @@ Usage:
       Run the Cartesian product of the grids; writes sweep.md, sweep.csv and pareto.png
       (error vs control effort vs solve time; default DIR: results/sweep_<CONFIG name>).
   agtrack montecarlo [CONFIG] [--runs N] [--seed S] [--pose-offset-m M]
-                     [--heading-offset-deg D] [--random-phase] [--noise] [--threads N]
+                     [--heading-offset-deg D] [--random-phase] [--noise] [--set k=v]...
+                     [--out DIR] [--threads N]
       N runs (default 20) with seeded random initial-pose offsets (std 0.05 m, 5 deg by
       default), disturbance phases and noise seeds; mean, std and worst per metric in
-      montecarlo.md / montecarlo.csv, per run in montecarlo_runs.csv. The tables do not
-      depend on the thread count (default: one per core). Progress bar on stderr.
+      montecarlo.md / montecarlo.csv, per run in montecarlo_runs.csv (default DIR:
+      results/montecarlo_<CONFIG name>). The tables do not depend on the thread count
+      (default: one per core), except the measured solve times (--set
+      output.record_timing=false zeroes them).
+  compare, sweep and montecarlo show a progress bar on stderr unless --quiet.
   agtrack options
       Print the reference of every configuration option (Markdown).
   agtrack columns
