@@ -102,7 +102,8 @@ Usage:
                      [--heading-offset-deg D] [--random-phase] [--noise] [--set k=v]...
                      [--out DIR] [--threads N]
       N runs (default 20) with seeded random initial-pose offsets (std 0.05 m, 5 deg by
-      default), disturbance phases and noise seeds; mean, std and worst per metric in
+      default), random disturbance phases (--random-phase) and a noise seed per run
+      (--noise); mean, std and worst per metric in
       montecarlo.md / montecarlo.csv, per run in montecarlo_runs.csv (default DIR:
       results/montecarlo_<CONFIG name>). The tables do not depend on the thread count
       (default: one per core), except the measured solve times (--set
