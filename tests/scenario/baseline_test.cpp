@@ -1,7 +1,11 @@
 // Closed-loop scenarios with asserted metrics.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+
 #include "agtrack/io/config.hpp"
+#include "agtrack/io/run_output.hpp"
 #include "agtrack/sim/scenario.hpp"
 
 namespace agtrack {
@@ -52,6 +56,52 @@ TEST(ReplayScenario, KanayamaTracksTheRealSenaLoop) {
   EXPECT_EQ(run.metrics.get("steps"), 7500);
   EXPECT_LT(rms, 0.01);
   EXPECT_FALSE(run.warnings.empty());  // the 1.3 m/s log had to be slowed down: said so
+}
+
+}  // namespace
+}  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(ReplayScenario, ARunsOwnRawlogIsTheSameTargetForAnotherController) {
+  Config first = Config::embeddedDefault();
+  first.set("simulation.duration_s=6");
+  first.set("metrics.steady_state_start_s=3");
+  const RunOutcome original = runScenario(first);
+  const std::string dir = (std::filesystem::temp_directory_path() / "agtrack_replay_run").string();
+  writeRunOutputs(dir, original.records, original.metrics, first.effectiveIni(), true);
+  Config replay = Config::embeddedDefault();
+  replay.set("simulation.duration_s=5");
+  replay.set("metrics.steady_state_start_s=3");
+  replay.set("controller.type=kanayama");
+  replay.set("reference.type=rawlog");
+  replay.set("reference.file=" + dir + "/run.rawlog");
+  replay.set("reference.label=UAV_POSE");
+  const RunOutcome again = runScenario(replay);
+  double worst = 0.0;
+  for (size_t k = 0; k < again.records.size(); ++k) {
+    const ReferenceSample& a = original.records[k].reference;
+    const ReferenceSample& b = again.records[k].reference;
+    worst = std::max(worst, std::hypot(a.x - b.x, a.y - b.y));
+  }
+  std::printf("replayed target vs original: worst position difference %.3g m\n", worst);
+  EXPECT_LT(worst, 1e-6);  // the same target, sample for sample (interpolated at the knots)
+  // Its heading, speed and turn rate, derived from the recorded positions (eq. 2), are the
+  // analytic circle's up to the one-sided slope at the first sample.
+  double d_theta = 0.0, d_v = 0.0, d_w = 0.0;
+  for (size_t k = 5; k < again.records.size(); ++k) {
+    const ReferenceSample& a = original.records[k].reference;
+    const ReferenceSample& b = again.records[k].reference;
+    d_theta = std::max(d_theta, std::abs(wrapAngle(a.theta - b.theta)));
+    d_v = std::max(d_v, std::abs(a.v - b.v));
+    d_w = std::max(d_w, std::abs(a.w - b.w));
+  }
+  std::printf("replayed vs analytic: theta_r %.2g rad, v_r %.2g m/s, w_r %.2g rad/s\n", d_theta,
+              d_v, d_w);
+  EXPECT_LT(d_theta, 1e-5);
+  EXPECT_LT(d_v, 1e-5);
+  EXPECT_LT(d_w, 1e-3);
 }
 
 }  // namespace
