@@ -25,7 +25,6 @@ struct Streams {
   // SF format: composed odometry.
   LoadedPath odometry;
   mrpt::poses::CPose2D odo_pose;
-  double pending_sf_time = -1.0;  // action without timestamp: take the next frame's time
 };
 
 void addPose(LoadedPath& p, double t, double x, double y, double z, double phi, size_t entry) {
