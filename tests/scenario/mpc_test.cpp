@@ -45,7 +45,7 @@ TEST(MpcScenario, PaperPolarFormulationLeavesALateralOffset) {
       std::atan2(last.reference.y - last.pose(1), last.reference.x - last.pose(0)) - last.pose(2));
   std::printf("paper polar MPC, no disturbance: e_lat %.1f mm, alpha %.3f rad at t = 30 s\n",
               last.error(1) * 1e3, alpha);
-  EXPECT_NEAR(std::abs(alpha), M_PI / 2, 0.1);
+  EXPECT_NEAR(std::abs(alpha), kPi / 2, 0.1);
   EXPECT_GT(std::abs(last.error(1)), 0.02);
   EXPECT_EQ(fallbacks(run), 0);
 }

@@ -5,7 +5,6 @@
 namespace agtrack {
 
 double wrapAngle(double angle) {
-  constexpr double kPi = 3.14159265358979323846;
   double a = std::fmod(angle + kPi, 2.0 * kPi);
   if (a <= 0.0) a += 2.0 * kPi;
   return a - kPi;

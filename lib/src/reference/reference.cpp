@@ -7,7 +7,6 @@
 namespace agtrack {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Below this |w| the circle formulas switch to their straight-line limit.
 constexpr double kTinyTurnRate = 1e-12;
 }  // namespace

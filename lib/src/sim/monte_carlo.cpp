@@ -6,13 +6,13 @@
 #include <limits>
 #include <random>
 
+#include "agtrack/model/types.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxBlocks = 12;        // disturbance.zeta0_1 .. zeta0_12
 constexpr int kMaxSeed = 2147483647;  // simulation.seed range
 

@@ -10,8 +10,6 @@ namespace agtrack {
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
 Pose2 startPose(const Config& c, const std::string& section) {
   return {c.getDouble(section, "x0"), c.getDouble(section, "y0"),
           c.getDouble(section, "theta0_deg") * kDegToRad};

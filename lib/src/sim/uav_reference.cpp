@@ -9,8 +9,6 @@ namespace agtrack {
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
 Mission missionFromConfig(const Config& c) {
   TakeoffOptions take;
   take.altitude_m = c.getDouble("uav", "altitude_m");

@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "agtrack/model/types.hpp"
+
 namespace agtrack {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Integration steps per logged sample; validate() guarantees an integer ratio >= 1.
 int stepsPerSample(const FlightOptions& o) {

@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "agtrack/model/types.hpp"
+
 namespace agtrack {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void requirePositive(const std::string& name, const Eigen::Vector3d& a) {
   if (!(a.allFinite() && (a.array() > 0.0).all())) {

@@ -7,11 +7,11 @@
 #include <string>
 #include <utility>
 
+#include "agtrack/model/types.hpp"
+
 namespace agtrack {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void requirePositive(const std::string& name, double x) {
   if (!(std::isfinite(x) && x > 0.0)) {

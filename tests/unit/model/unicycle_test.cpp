@@ -11,8 +11,6 @@
 namespace agtrack {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 class UnicycleJacobian : public ::testing::TestWithParam<Integration> {};
 
 TEST_P(UnicycleJacobian, MatchesCentralDifferencesOnRandomInputs) {

@@ -8,12 +8,11 @@
 #include <string>
 
 #include "agtrack/model/polar.hpp"
+#include "agtrack/model/types.hpp"
 #include "agtrack/model/unicycle.hpp"
 
 namespace agtrack {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(Feedforward, VelocityChannelCancelsDisturbanceExactly) {
   const Eigen::Vector2d B_u(1.0, 0.5);

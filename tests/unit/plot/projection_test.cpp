@@ -6,13 +6,12 @@
 #include <limits>
 #include <random>
 
+#include "agtrack/model/types.hpp"
 #include "agtrack/plot/figure.hpp"
 #include "unit/plot/plot_test_util.hpp"
 
 namespace agtrack {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(PlotProjection, TopViewIsThePlainXyPlane) {
   const Eigen::Vector2d p = obliqueProject(3.0, -2.0, 7.0, -kPi / 2, kPi / 2);

@@ -10,8 +10,6 @@
 namespace agtrack {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Checks eq. 2 on a reference: finite differences of the positions equal v (cos, sin) theta, and
 // of the heading equal w. Returns the worst residual.
 double eq2Residual(const Reference& ref, double t_end) {

@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "agtrack/model/types.hpp"
+
 namespace agtrack {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 SetPoint at(const Eigen::Vector3d& p) {
   return {p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};

@@ -8,12 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "agtrack/model/types.hpp"
 #include "agtrack/reference/sampled_reference.hpp"
 
 namespace agtrack {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Largest horizontal distance between flown position and set point over samples in [t0, t1].
 double maxHorizontalError(const FlightLog& log, double t0, double t1) {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "agtrack/model/types.hpp"
+
 namespace agtrack {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 WaypointOptions square() {
   WaypointOptions w;

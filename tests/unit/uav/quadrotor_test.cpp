@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "agtrack/model/types.hpp"
+
 namespace agtrack {
 namespace {
 

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "agtrack/model/types.hpp"
+
 namespace agtrack {
 namespace {
 
