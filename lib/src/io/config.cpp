@@ -19,20 +19,8 @@ std::string_view embeddedDefaultConfig();  // generated from config/default.ini
 
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
 std::string mapKey(const std::string& section, const std::string& key) {
-  return lower(section) + "." + lower(key);
+  return toLower(section) + "." + toLower(key);
 }
 
 [[noreturn]] void fail(const std::string& what, const std::string& message) {
@@ -56,7 +44,7 @@ std::vector<std::string> tokens(const std::string& text) {
 }
 
 std::string stripBrackets(const std::string& text, const std::string& what) {
-  std::string t = trim(text);
+  std::string t = trimBlanks(text);
   const bool open = !t.empty() && t.front() == '[', close = !t.empty() && t.back() == ']';
   if (open != close) fail(what, "'" + text + "' has an unbalanced bracket");
   return open ? t.substr(1, t.size() - 2) : t;
@@ -102,7 +90,7 @@ void validateValue(const OptionDef& def, const std::string& text, const std::str
     case OptionKind::kString:
       break;
     case OptionKind::kChoice:
-      if (std::find(def.choices.begin(), def.choices.end(), lower(text)) == def.choices.end()) {
+      if (std::find(def.choices.begin(), def.choices.end(), toLower(text)) == def.choices.end()) {
         fail(what, "'" + text + "' is not " + describeExpected(def));
       }
       break;
@@ -144,14 +132,26 @@ std::vector<std::string> allSections() {
 }
 
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string m = closestMatch(lower(word), candidates);
+  const std::string m = closestMatch(toLower(word), candidates);
   return m.empty() ? "" : " (did you mean '" + m + "'?)";
 }
 
 }  // namespace
 
+std::string trimBlanks(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+std::string toLower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
 double parseNumber(const std::string& text, const std::string& what) {
-  const std::string t = trim(text);
+  const std::string t = trimBlanks(text);
   errno = 0;
   char* end = nullptr;
   const double x = std::strtod(t.c_str(), &end);
@@ -163,7 +163,7 @@ double parseNumber(const std::string& text, const std::string& what) {
 }
 
 int parseInteger(const std::string& text, const std::string& what) {
-  const std::string t = trim(text);
+  const std::string t = trimBlanks(text);
   errno = 0;
   char* end = nullptr;
   const long x = std::strtol(t.c_str(), &end, 10);
@@ -177,7 +177,7 @@ int parseInteger(const std::string& text, const std::string& what) {
 }
 
 bool parseBool(const std::string& text, const std::string& what) {
-  const std::string t = lower(trim(text));
+  const std::string t = toLower(trimBlanks(text));
   if (t == "true" || t == "1" || t == "yes") return true;
   if (t == "false" || t == "0" || t == "no") return false;
   fail(what, "'" + text + "' is not a boolean (expected true or false)");
@@ -197,7 +197,7 @@ Eigen::VectorXd parseVector(const std::string& text, const std::string& what) {
 }
 
 Eigen::MatrixXd parseMatrix(const std::string& text, const std::string& what) {
-  const std::string t = trim(text);
+  const std::string t = trimBlanks(text);
   if (t.empty() || t.front() != '[' || t.back() != ']') {
     fail(what, "'" + text + "' is not a matrix (expected [a b; c d])");
   }
@@ -251,11 +251,12 @@ std::string withoutCommentLines(const std::string& text) {
   std::stringstream in(text);
   std::string line, out;
   while (std::getline(in, line)) {
-    const std::string t = trim(line);
+    const std::string t = trimBlanks(line);
     const bool comment = t.rfind("//", 0) == 0 || t.rfind('#', 0) == 0 || t.rfind(';', 0) == 0;
     // `key = // note` leaves the value empty; MRPT would keep "// note" as the value.
     const auto eq = line.find('=');
-    if (!comment && eq != std::string::npos && trim(line.substr(eq + 1)).rfind("//", 0) == 0) {
+    if (!comment && eq != std::string::npos &&
+        trimBlanks(line.substr(eq + 1)).rfind("//", 0) == 0) {
       line = line.substr(0, eq + 1);
     }
     out += comment ? "" : line;
@@ -271,7 +272,7 @@ Config Config::fromText(const std::string& text, const std::string& source) {
   ini.getAllSections(sections);
   const auto known_sections = allSections();
   for (const auto& section : sections) {
-    const std::string sec = lower(section);
+    const std::string sec = toLower(section);
     if (sec.empty()) {
       std::vector<std::string> keys;
       ini.getAllKeys(section, keys);
@@ -285,7 +286,7 @@ Config Config::fromText(const std::string& text, const std::string& source) {
     std::vector<std::string> keys;
     ini.getAllKeys(section, keys);
     for (const auto& key : keys) {
-      cfg.assign(sec, key, trim(ini.read_string(section, key, "")),
+      cfg.assign(sec, key, trimBlanks(ini.read_string(section, key, "")),
                  source + " [" + section + "] " + key);
     }
   }
@@ -297,10 +298,10 @@ void Config::assign(const std::string& section, const std::string& key, const st
   const OptionDef* def = findOption(section, key);
   if (!def) {
     throw ConfigError(where + ": unknown key in section [" + section + "]" +
-                      suggestion(key, keysOf(lower(section))));
+                      suggestion(key, keysOf(toLower(section))));
   }
   validateValue(*def, value, where);
-  values_[mapKey(section, key)] = def->kind == OptionKind::kChoice ? lower(value) : value;
+  values_[mapKey(section, key)] = def->kind == OptionKind::kChoice ? toLower(value) : value;
 }
 
 void Config::set(const std::string& assignment) {
@@ -309,14 +310,14 @@ void Config::set(const std::string& assignment) {
   if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
     throw ConfigError("--set '" + assignment + "': expected section.key=value");
   }
-  const std::string section = lower(trim(assignment.substr(0, dot)));
-  const std::string key = trim(assignment.substr(dot + 1, eq - dot - 1));
+  const std::string section = toLower(trimBlanks(assignment.substr(0, dot)));
+  const std::string key = trimBlanks(assignment.substr(dot + 1, eq - dot - 1));
   const auto known = allSections();
   if (std::find(known.begin(), known.end(), section) == known.end()) {
     throw ConfigError("--set '" + assignment + "': unknown section [" + section + "]" +
                       suggestion(section, known));
   }
-  assign(section, key, trim(assignment.substr(eq + 1)), "--set " + section + "." + key);
+  assign(section, key, trimBlanks(assignment.substr(eq + 1)), "--set " + section + "." + key);
   overrides_.push_back(assignment);
   from_command_line_.push_back(mapKey(section, key));
 }

@@ -5,17 +5,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "agtrack/io/config.hpp"
 #include "options_table.hpp"
 
 namespace agtrack {
 
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 std::string fmt(double x) {
   std::ostringstream o;
@@ -57,7 +52,7 @@ std::string sectionHelp(const std::string& section) {
 }
 
 const OptionDef* findOption(const std::string& section, const std::string& key) {
-  const std::string s = lower(section), k = lower(key);
+  const std::string s = toLower(section), k = toLower(key);
   for (const auto& d : optionDefinitions()) {
     if (d.section == s && d.key == k) return &d;
   }

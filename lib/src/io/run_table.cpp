@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "agtrack/io/config.hpp"
 #include "agtrack/io/path_loader.hpp"
 #include "agtrack/io/run_output.hpp"
 
@@ -17,12 +18,6 @@ namespace agtrack {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
 
 // Whole-cell strtod: "1.5x", "" and " " are not numbers; nan and inf are (run.csv prints them),
 // but a finite-looking cell that overflows (1e999) is not.
@@ -57,13 +52,13 @@ std::string labelFor(const fs::path& file, const char* standard_name) {
 void readHeader(const std::string& path, const std::string& line, RunTable& table) {
   const std::vector<std::string> names = splitCells(line);
   double unused = 0.0;
-  if (!names.empty() && parseCell(trim(names.front()), unused)) {
+  if (!names.empty() && parseCell(trimBlanks(names.front()), unused)) {
     throw DataError(path +
                     ":1: missing header (the first line holds numbers, expected column "
                     "names like t,x,y,...)");
   }
   for (size_t c = 0; c < names.size(); ++c) {
-    const std::string name = trim(names[c]);
+    const std::string name = trimBlanks(names[c]);
     if (name.empty()) {
       throw DataError(path + ":1: header cell " + std::to_string(c + 1) + " is empty");
     }
@@ -81,7 +76,7 @@ void readRow(const std::string& path, size_t line_no, const std::string& line, R
   }
   for (size_t c = 0; c < cells.size(); ++c) {
     double value = 0.0;
-    if (!parseCell(trim(cells[c]), value)) {
+    if (!parseCell(trimBlanks(cells[c]), value)) {
       throw DataError(where + ": column " + std::to_string(c + 1) + " '" + table.columns[c] +
                       "': '" + cells[c] + "' is not a number");
     }
@@ -143,16 +138,16 @@ void setLimitsFromIni(RunTable& table, const std::string& ini_text) {
   std::istringstream in(ini_text);
   std::string line, section;
   while (std::getline(in, line)) {
-    const std::string text = trim(line.substr(0, line.find("//")));
+    const std::string text = trimBlanks(line.substr(0, line.find("//")));
     if (text.size() >= 2 && text.front() == '[' && text.back() == ']') {
-      section = trim(text.substr(1, text.size() - 2));
+      section = trimBlanks(text.substr(1, text.size() - 2));
       continue;
     }
     const auto eq = text.find('=');
     if (section != "robot" || eq == std::string::npos) continue;
-    const std::string key = trim(text.substr(0, eq));
+    const std::string key = trimBlanks(text.substr(0, eq));
     double value = 0.0;
-    if (!parseCell(trim(text.substr(eq + 1)), value)) continue;
+    if (!parseCell(trimBlanks(text.substr(eq + 1)), value)) continue;
     if (key == "v_max") table.v_max = value;
     if (key == "w_max") table.w_max = value;
   }
@@ -164,7 +159,7 @@ RunTable readRunCsv(const std::string& path) {
   RunTable table;
   table.label = labelFor(path, "run.csv");
   std::string line;
-  if (!std::getline(in, line) || trim(line).empty()) {
+  if (!std::getline(in, line) || trimBlanks(line).empty()) {
     throw DataError(path + ":1: empty file (expected a header line t,x,y,...)");
   }
   readHeader(path, line, table);

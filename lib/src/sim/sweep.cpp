@@ -5,17 +5,12 @@
 #include <cstddef>
 #include <stdexcept>
 
+#include "agtrack/io/config.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
 
 // Splits on commas at bracket depth 0; throws on unbalanced brackets.
 std::vector<std::string> splitValues(const std::string& list, const std::string& where) {
@@ -26,14 +21,14 @@ std::vector<std::string> splitValues(const std::string& list, const std::string&
     if (ch == '[') ++depth;
     if (ch == ']' && --depth < 0) throw ConfigError(where + ": ']' without a matching '['");
     if (ch == ',' && depth == 0) {
-      values.push_back(trim(current));
+      values.push_back(trimBlanks(current));
       current.clear();
     } else {
       current += ch;
     }
   }
   if (depth != 0) throw ConfigError(where + ": '[' without a matching ']'");
-  values.push_back(trim(current));
+  values.push_back(trimBlanks(current));
   return values;
 }
 
@@ -59,7 +54,7 @@ GridAxis parseGridAxis(const std::string& text) {
     throw ConfigError(where + ": expected section.key=v1,v2,... (no '=')");
   }
   GridAxis axis;
-  axis.key = trim(text.substr(0, eq));
+  axis.key = trimBlanks(text.substr(0, eq));
   const std::size_t dot = axis.key.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == axis.key.size() ||
       axis.key.find_first_of(" \t") != std::string::npos) {

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "agtrack/io/config.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
@@ -33,12 +34,6 @@ std::string joinNames(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
 void requireSameLength(const std::vector<std::string>& names,
@@ -89,7 +84,7 @@ std::vector<Config> variantConfigs(const Config& base, const std::vector<std::st
 }
 
 std::vector<std::string> parseVariantList(const std::string& list) {
-  if (trim(list).empty()) {
+  if (trimBlanks(list).empty()) {
     throw ConfigError("empty controller variant list; known variants: " +
                       joinNames(knownVariants()));
   }
@@ -97,7 +92,7 @@ std::vector<std::string> parseVariantList(const std::string& list) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = list.find(',', start);
-    const std::string name = trim(list.substr(start, comma - start));
+    const std::string name = trimBlanks(list.substr(start, comma - start));
     if (name.empty()) throw ConfigError("empty entry in controller variant list '" + list + "'");
     variantOverrides(name);  // throws for an unknown name
     if (std::find(names.begin(), names.end(), name) != names.end()) {

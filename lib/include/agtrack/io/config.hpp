@@ -70,6 +70,11 @@ Eigen::VectorXd parseVector(const std::string& text, const std::string& what);
 /// "[a b; c d]" (rows separated by ';').
 Eigen::MatrixXd parseMatrix(const std::string& text, const std::string& what);
 
+/// `text` without leading and trailing blanks (space, tab, CR, LF).
+std::string trimBlanks(const std::string& text);
+/// ASCII lower case (ini sections and keys are case-insensitive).
+std::string toLower(std::string text);
+
 /// Closest candidate by edit distance, or "" when none is reasonably close.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
