@@ -53,7 +53,10 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
   ctx.preview_source = &reference;
   const int progress_every = std::max(1, n / 100);
   const ReferenceLink link(reference, options.broadcast);
+  // What the controller sees at step k; each is produced once, at the end of step k - 1, where
+  // the observer needs it too.
   Pose2 measured = sensor.measure(plant.pose());
+  ReferenceSample received = link.received(0.0);
   for (int k = 0; k < n; ++k) {
     StepRecord rec;
     rec.t = k * options.period_s;
@@ -65,7 +68,7 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
     ctx.k = k;
     ctx.t = rec.t;
     ctx.pose = measured;
-    ctx.reference = link.received(rec.t);
+    ctx.reference = received;
     rec.reference_age_s = rec.t - link.messageTime(rec.t);
     rec.command = controller.compute(ctx, rec.diagnostics);
     rec.applied = plant.saturate(rec.command);
@@ -79,7 +82,8 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
     }
     exo.step();
     measured = sensor.measure(plant.pose());
-    controller.observe(ctx, rec.applied, measured, link.received(t_next));
+    received = link.received(t_next);
+    controller.observe(ctx, rec.applied, measured, received);
     ctx.last_command = rec.applied;
     rec.error = referenceFrameError(rec.pose, rec.reference.pose());
     rec.position_error = positionError(rec.pose, rec.reference.pose());
