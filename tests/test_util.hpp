@@ -1,6 +1,9 @@
 #pragma once
 // Helpers shared by the test files.
 
+#include <gtest/gtest.h>
+
+#include <initializer_list>
 #include <string>
 
 namespace agtrack::test {
@@ -14,6 +17,20 @@ std::string errorMessage(F&& f) {
     return e.what();
   }
   return "<no exception>";
+}
+
+/// Expects `f` to throw E whose message contains every fragment.
+template <typename E, typename F>
+void expectThrowWith(F&& f, std::initializer_list<const char*> fragments) {
+  try {
+    f();
+    ADD_FAILURE() << "nothing thrown";
+  } catch (const E& e) {
+    const std::string msg = e.what();
+    for (const char* frag : fragments) {
+      EXPECT_NE(msg.find(frag), std::string::npos) << "'" << msg << "' lacks '" << frag << "'";
+    }
+  }
 }
 
 }  // namespace agtrack::test

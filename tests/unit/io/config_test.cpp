@@ -9,6 +9,7 @@
 
 #include "agtrack/io/options.hpp"
 #include "agtrack/sim/scenario.hpp"
+#include "test_util.hpp"
 
 namespace agtrack {
 namespace {
@@ -16,16 +17,7 @@ namespace {
 // Expects `f` to throw ConfigError whose message contains every fragment.
 template <typename F>
 void expectConfigError(F&& f, std::initializer_list<const char*> fragments) {
-  try {
-    f();
-    FAIL() << "no ConfigError thrown";
-  } catch (const ConfigError& e) {
-    const std::string msg = e.what();
-    for (const char* frag : fragments) {
-      EXPECT_NE(msg.find(frag), std::string::npos)
-          << "message '" << msg << "' lacks '" << frag << "'";
-    }
-  }
+  test::expectThrowWith<ConfigError>(std::forward<F>(f), fragments);
 }
 
 Config load(const std::string& text) { return Config::fromText(text, "test.ini"); }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "agtrack/io/config.hpp"
+#include "test_util.hpp"
 
 namespace agtrack {
 namespace testing {
@@ -21,19 +22,7 @@ inline Config shortRunConfig() {
   return c;
 }
 
-/// Expects `f` to throw E whose message contains every fragment.
-template <typename E, typename F>
-void expectThrowWith(F&& f, std::initializer_list<const char*> fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "nothing thrown";
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    for (const char* frag : fragments) {
-      EXPECT_NE(msg.find(frag), std::string::npos) << "'" << msg << "' lacks '" << frag << "'";
-    }
-  }
-}
+using test::expectThrowWith;
 
 }  // namespace testing
 }  // namespace agtrack
