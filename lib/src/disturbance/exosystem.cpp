@@ -79,6 +79,21 @@ std::array<std::complex<double>, 2> blockEigenvalues(const Eigen::Matrix2d& Z) {
   return {std::complex<double>(half_trace, -im), std::complex<double>(half_trace, im)};
 }
 
+BlockRotation rotationForm(const Eigen::Matrix2d& Z) {
+  BlockRotation r;
+  const auto lambda = blockEigenvalues(Z);
+  const double a = lambda[1].real(), b = lambda[1].imag();
+  if (!(b > 0.0)) return r;
+  // With the eigenvalue a + i b and its eigenvector vr + i vi, T = [vr, -vi] gives
+  // T^-1 Z T = [a -b; b a]. A complex pair needs Z01 Z10 < 0, so Z01 != 0 and
+  // v = [Z01, lambda - Z00] (from the first row of Z - lambda I) is an eigenvector.
+  r.oscillates = true;
+  r.rho = std::hypot(a, b);
+  r.theta = std::atan2(b, a);
+  r.T << Z(0, 1), 0.0, a - Z(0, 0), -b;
+  return r;
+}
+
 double spectralRadius(const Eigen::Matrix2d& Z) {
   const auto lambda = blockEigenvalues(Z);
   return std::max(std::abs(lambda[0]), std::abs(lambda[1]));

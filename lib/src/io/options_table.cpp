@@ -245,6 +245,39 @@ void addMpcSolver(std::vector<OptionDef>& t) {
                      {"euler", "exact_arc"}));
 }
 
+// Plant-only terms: an observer with model = disturbance copies the blocks, never these.
+void addUnmodeledDisturbance(std::vector<OptionDef>& t) {
+  t.push_back(number("disturbance", "frequency_scale", "1",
+                     "plant only: multiplies the frequency of every oscillating block", 0, 10,
+                     true));
+  t.push_back(vec("disturbance", "bias", "[0 0]",
+                  "plant only: constant added to the channel disturbance (v w) or (e theta_e)", 2));
+  t.back().min = -10;
+  t.back().max = 10;
+  t.push_back(number("disturbance", "step_time_s", "0",
+                     "plant only: time from which `step` is added [s]", 0, 1e6));
+  t.push_back(vec("disturbance", "step", "[0 0]",
+                  "plant only: step added to the channel disturbance from step_time_s on", 2));
+  t.back().min = -10;
+  t.back().max = 10;
+  t.push_back(vec("disturbance", "noise_std", "[0 0]",
+                  "plant only: std. deviation of band-limited noise on the channel disturbance",
+                  2));
+  t.back().min = 0;
+  t.back().max = 10;
+  t.push_back(number("disturbance", "noise_bandwidth_hz", "1",
+                     "plant only: corner of the first-order low-pass that shapes the noise [Hz]", 0,
+                     1000, true));
+  t.push_back(vec("disturbance", "unmodeled_freq_radps", "",
+                  "plant only: frequencies of extra sinusoids added to d [rad/s]", 0, true));
+  t.back().min = 0;
+  t.back().max = 1e4;
+  t.push_back(vec("disturbance", "unmodeled_amplitude", "",
+                  "plant only: amplitudes of those sinusoids, one per frequency", 0, true));
+  t.back().min = -10;
+  t.back().max = 10;
+}
+
 void addDisturbance(std::vector<OptionDef>& t) {
   t.push_back(boolean("disturbance", "enabled", "false", "apply the multi-harmonic disturbance"));
   t.push_back(choice("disturbance", "channel", "velocity",
@@ -259,6 +292,7 @@ void addDisturbance(std::vector<OptionDef>& t) {
   t.push_back(number("disturbance", "pose_noise_theta_rad", "0",
                      "std. deviation of white noise on the measured heading [rad]", 0, 1));
   addDisturbanceBlocks(t);
+  addUnmodeledDisturbance(t);
 }
 
 void addObserver(std::vector<OptionDef>& t) {

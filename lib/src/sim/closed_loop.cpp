@@ -26,16 +26,25 @@ class PoseSensor {
   std::normal_distribution<double> n_{0.0, 1.0};
 };
 
-// Paper eq. 7 realised on the plant: move the robot radially away from the target by d (e grows
-// by d) and turn it by d (theta_e = theta - theta_r grows by d).
-void applyErrorStateDisturbance(DiffDrivePlant& plant, const ReferenceSample& target, double d) {
+// Paper eq. 7 realised on the plant: move the robot radially away from the target by delta(0)
+// (e grows by it) and turn it by delta(1) (theta_e = theta - theta_r grows by it).
+void applyErrorStateDisturbance(DiffDrivePlant& plant, const ReferenceSample& target,
+                                const Eigen::Vector2d& delta) {
   Pose2 p = plant.pose();
   const double dx = p(0) - target.x, dy = p(1) - target.y, e = std::hypot(dx, dy);
   const double ux = e > 0 ? dx / e : -std::cos(p(2)), uy = e > 0 ? dy / e : -std::sin(p(2));
-  p(0) += d * ux;
-  p(1) += d * uy;
-  p(2) += d;
+  p(0) += delta(0) * ux;
+  p(1) += delta(0) * uy;
+  p(2) += delta(1);
   plant.setPose(p);
+}
+
+PlantDisturbance plantDisturbance(const DisturbanceOptions& d, double T) {
+  const bool velocity = d.channel == DisturbanceChannel::kVelocity;
+  return d.enabled ? PlantDisturbance(d.blocks, d.allow_unstable,
+                                      velocity ? d.B_u : Eigen::Vector2d(1.0, 1.0), d.unmodeled, T,
+                                      d.seed)
+                   : PlantDisturbance({}, false, Eigen::Vector2d::Zero(), {}, T, d.seed);
 }
 
 }  // namespace
@@ -43,7 +52,7 @@ void applyErrorStateDisturbance(DiffDrivePlant& plant, const ReferenceSample& ta
 std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Reference& reference,
                                       Controller& controller, DiffDrivePlant& plant) {
   const DisturbanceOptions& dist = options.disturbance;
-  Exosystem exo(dist.enabled ? dist.blocks : std::vector<HarmonicBlock>{}, dist.allow_unstable);
+  PlantDisturbance truth = plantDisturbance(dist, options.period_s);
   PoseSensor sensor(dist);
   const int n = static_cast<int>(std::llround(options.duration_s / options.period_s));
   std::vector<StepRecord> records;
@@ -73,14 +82,15 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
     rec.command = controller.compute(ctx, rec.diagnostics);
     rec.applied = plant.saturate(rec.command);
     rec.saturated = rec.applied != rec.command;
-    rec.disturbance = exo.output();
+    rec.disturbance = truth.scalar();
+    rec.disturbance_channel = truth.channel();
     const bool velocity_channel = dist.channel == DisturbanceChannel::kVelocity;
-    plant.step(velocity_channel ? Twist2(rec.applied + dist.B_u * rec.disturbance) : rec.applied);
+    plant.step(velocity_channel ? Twist2(rec.applied + rec.disturbance_channel) : rec.applied);
     const double t_next = (k + 1) * options.period_s;
     if (!velocity_channel && dist.enabled) {
-      applyErrorStateDisturbance(plant, reference.at(t_next), rec.disturbance);
+      applyErrorStateDisturbance(plant, reference.at(t_next), rec.disturbance_channel);
     }
-    exo.step();
+    truth.step();
     measured = sensor.measure(plant.pose());
     received = link.received(t_next);
     controller.observe(ctx, rec.applied, measured, received);

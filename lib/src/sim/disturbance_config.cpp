@@ -41,6 +41,29 @@ bool blockMentioned(const Config& c, int i) {
   return false;
 }
 
+UnmodeledDisturbance unmodeledFromConfig(const Config& c) {
+  const std::string s = "disturbance";
+  UnmodeledDisturbance u;
+  u.frequency_scale = c.getDouble(s, "frequency_scale");
+  u.bias = c.getVector(s, "bias");
+  u.step_time_s = c.getDouble(s, "step_time_s");
+  u.step = c.getVector(s, "step");
+  u.noise_std = c.getVector(s, "noise_std");
+  u.noise_bandwidth_hz = c.getDouble(s, "noise_bandwidth_hz");
+  if (c.isSet(s, "unmodeled_freq_radps")) {
+    u.unmodeled_freq_radps = c.getVector(s, "unmodeled_freq_radps");
+  }
+  if (c.isSet(s, "unmodeled_amplitude")) {
+    u.unmodeled_amplitude = c.getVector(s, "unmodeled_amplitude");
+  }
+  try {
+    u.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(c.source() + ": " + e.what());
+  }
+  return u;
+}
+
 }  // namespace
 
 DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
@@ -56,6 +79,7 @@ DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
   for (int i = 1; i <= kMaxHarmonicBlocks; ++i) {
     if (blockMentioned(c, i)) d.blocks.push_back(blockFromConfig(c, i, T));
   }
+  d.unmodeled = unmodeledFromConfig(c);
   if (d.enabled && d.blocks.empty()) {
     throw ConfigError(c.source() +
                       " [disturbance] enabled = true but no block is defined "

@@ -30,6 +30,16 @@ std::vector<HarmonicBlock> paperDisturbanceBlocks(const Eigen::Vector2d& zeta0);
 /// Eigenvalues of a 2x2 block, in closed form (a complex pair is returned as (conj, +imag)).
 std::array<std::complex<double>, 2> blockEigenvalues(const Eigen::Matrix2d& Z);
 
+/// A 2x2 block in real Jordan form: Z = T (rho R(theta)) T^-1 with R the rotation by theta
+/// (0 < theta < pi), for a block with a complex eigenvalue pair rho e^(+-i theta).
+struct BlockRotation {
+  bool oscillates = false;  ///< false for real eigenvalues (then rho, theta and T are unset)
+  double rho = 0.0;
+  double theta = 0.0;  ///< [rad per step]
+  Eigen::Matrix2d T = Eigen::Matrix2d::Identity();
+};
+BlockRotation rotationForm(const Eigen::Matrix2d& Z);
+
 /// Largest eigenvalue modulus of a 2x2 block. For a complex pair it is sqrt(det Z).
 double spectralRadius(const Eigen::Matrix2d& Z);
 

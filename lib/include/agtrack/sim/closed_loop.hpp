@@ -7,6 +7,7 @@
 
 #include "agtrack/control/controller.hpp"
 #include "agtrack/disturbance/exosystem.hpp"
+#include "agtrack/disturbance/plant_disturbance.hpp"
 #include "agtrack/reference/broadcast.hpp"
 #include "agtrack/reference/reference.hpp"
 #include "agtrack/sim/plant.hpp"
@@ -28,6 +29,8 @@ struct StepRecord {
   Eigen::Vector3d error = Eigen::Vector3d::Zero();  ///< [e_long, e_lat, e_theta] (ref frame)
   double position_error = 0.0;
   double disturbance = 0.0;  ///< true scalar disturbance d(k) (0 when disabled)
+  /// True channel disturbance delta(k) added to (v, w) (velocity) or (e, theta_e) (error state).
+  Eigen::Vector2d disturbance_channel = Eigen::Vector2d::Zero();
   ControlDiagnostics diagnostics;
 };
 
@@ -36,13 +39,15 @@ enum class DisturbanceChannel {
   kErrorState,  ///< paper eq. 7: e and theta_e each change by d (the pose is moved)
 };
 
-/// The true disturbance acting on the plant, and the noise on the measured pose.
+/// The true disturbance acting on the plant, and the noise on the measured pose (plant truth:
+/// nothing here reaches the controller).
 struct DisturbanceOptions {
   bool enabled = false;
   DisturbanceChannel channel = DisturbanceChannel::kVelocity;
   Eigen::Vector2d B_u{1.0, 1.0};
-  std::vector<HarmonicBlock> blocks;
+  std::vector<HarmonicBlock> blocks;  ///< as configured (nominal)
   bool allow_unstable = false;
+  UnmodeledDisturbance unmodeled;  ///< frequency error, bias, step, noise, extra sinusoids
   double pose_noise_xy_m = 0.0;
   double pose_noise_theta_rad = 0.0;
   std::uint64_t seed = 1;  ///< of the measurement noise
