@@ -34,6 +34,10 @@ Twist2 MpcController::compute(const ControlContext& ctx, ControlDiagnostics& dia
   in.reference = ctx.reference;
   in.preview = &preview_;
   in.u_prev = u_prev_;
+  if (ctx.forecast) {
+    in.input_offset = &ctx.forecast->input;
+    if (ctx.forecast->drift.cols() > 0) in.drift = &ctx.forecast->drift;
+  }
   const MpcResult r = mpc_.step(in);
   u_prev_ = r.u_m;
   diag.solve_time_s = r.summary.solve_time_s;

@@ -239,6 +239,11 @@ void addMpcSolver(std::vector<OptionDef>& t) {
                      "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)",
                      0));
   t.push_back(boolean("mpc", "warm_start", "true", "start from the shifted previous plan"));
+  t.push_back(choice("mpc", "feedforward", "planned",
+                     "with the observer: planned (the MPC bounds the applied u_m - u_d over the "
+                     "horizon, the estimate propagated forward) or post (paper Remark 4: "
+                     "subtracted after the solve, then clipped)",
+                     {"planned", "post"}));
   t.push_back(choice("mpc", "integration", "euler",
                      "unicycle prediction: euler (eq. 1) or "
                      "exact_arc",
@@ -295,22 +300,84 @@ void addDisturbance(std::vector<OptionDef>& t) {
   addUnmodeledDisturbance(t);
 }
 
+// What lets the observer cope with a disturbance its harmonic model does not describe.
+void addObserverCoping(std::vector<OptionDef>& t) {
+  t.push_back(boolean("observer", "bias_state", "false",
+                      "an integrating mode per channel: rejects biases and steps (kalman gain)"));
+  t.push_back(number("observer", "bias_process_std", "3e-2",
+                     "per-step random walk of the bias mode [m/s, rad/s per step]: how fast it "
+                     "follows slow unmodelled terms",
+                     0, 1));
+  t.push_back(boolean("observer", "adapt_frequency", "false",
+                      "estimate the harmonic frequencies online (extended Kalman filter)"));
+  t.push_back(vec("observer", "frequency_band", "[0.7 1.3]",
+                  "estimated frequencies stay within [lo hi] x nominal (must contain 1)", 2));
+  t.back().min = 0;
+  t.back().max = 10;
+  t.push_back(number("observer", "frequency_process_std", "1e-3",
+                     "per-step random walk of the common frequency scale [1/step]", 0, 0.1));
+  t.push_back(number("observer", "block_frequency_process_std", "0",
+                     "per-step random walk of each block's own frequency correction [1/step] (0 = "
+                     "common scale only)",
+                     0, 0.1));
+}
+
 void addObserver(std::vector<OptionDef>& t) {
   t.push_back(boolean("observer", "enabled", "false",
                       "estimate the disturbance and feed it forward (u = u_m - u_d)"));
+  t.push_back(choice("observer", "model", "disturbance",
+                     "the observer's harmonic model: disturbance (copy the nominal blocks of "
+                     "[disturbance], never its plant-only terms) or own (the keys below)",
+                     {"disturbance", "own"}));
+  t.push_back(vec("observer", "freq_radps", "",
+                  "model = own: frequency of each harmonic block [rad/s] (or give z)", 0, true));
+  t.back().min = 0;
+  t.back().max = 1e4;
+  t.push_back(vec("observer", "decay_per_s", "",
+                  "model = own: envelope decay rate per block [1/s] (empty: 0)", 0, true));
+  t.back().min = 0;
+  t.back().max = 1e4;
+  t.push_back(mat("observer", "z", "",
+                  "model = own: the 2x2 transitions Z_i stacked (2N x 2), instead of freq_radps", 0,
+                  2, true));
+  t.back().min = -10;
+  t.back().max = 10;
+  t.push_back(mat("observer", "m", "", "model = own: output rows M_i, one per block (empty: [1 0])",
+                  0, 2, true));
+  t.back().min = -1e3;
+  t.back().max = 1e3;
+  t.push_back(choice("observer", "channel", "velocity",
+                     "model = own: where the observer believes d enters (see [disturbance] "
+                     "channel)",
+                     {"velocity", "error_state"}));
+  t.push_back(vec("observer", "b_u", "[1 1]",
+                  "model = own: the believed velocity-channel direction B_u", 2));
+  t.back().min = -10;
+  t.back().max = 10;
+  t.push_back(choice("observer", "innovation", "auto",
+                     "one-step model of the innovation: pose (eq. 1, exact for the velocity "
+                     "channel), polar (the paper's eq. 12, target motion ignored) or auto (polar "
+                     "for an error-state disturbance, else pose)",
+                     {"auto", "pose", "polar"}));
   t.push_back(choice("observer", "gain", "kalman",
                      "kalman: time-varying Riccati gain; fixed: pole placement (constant H)",
                      {"kalman", "fixed"}));
   t.push_back(number("observer", "process_std", "1e-3",
-                     "per-step std. deviation of the harmonic-state process noise", 0));
+                     "per-step random walk of each harmonic state [m/s per step in the velocity "
+                     "channel]: larger follows model errors faster, passes more noise",
+                     0, 1));
   t.push_back(positive("observer", "measurement_std", "1e-3",
-                       "std. deviation of the one-step prediction error (innovation noise)"));
-  t.push_back(positive("observer", "initial_std", "1", "prior std. deviation of every zeta entry"));
+                       "std. deviation of the one-step prediction error [m, rad]: about sqrt(2) "
+                       "x the pose noise, at least the unmodelled motion per step"));
+  t.back().max = 1;
+  t.push_back(positive("observer", "initial_std", "1", "prior std. deviation of every state"));
+  t.back().max = 1e3;
   t.push_back(number("observer", "pole_radius", "0.9", "fixed gain: radius of the placed poles", 0,
                      1, true));
   t.push_back(number("observer", "min_abs_cos", "0.2",
                      "polar feed-forward: below this |cos(alpha)| the e-channel term is dropped", 0,
                      1, true));
+  addObserverCoping(t);
 }
 
 void addUavMission(std::vector<OptionDef>& t) {

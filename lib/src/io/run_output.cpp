@@ -84,6 +84,22 @@ std::vector<CsvColumn> buildColumns() {
           [](R r) { return r.diagnostics.slack(1); }),
       col("fallback", "fallback rung taken (0 = none)",
           [](R r) { return r.diagnostics.fallback_rung; }),
+      col("dist_v", "true channel disturbance delta added to v [m/s] (error state: to e [m])",
+          [](R r) { return r.disturbance_channel(0); }),
+      col("dist_w", "true channel disturbance added to w [rad/s] (error state: theta_e [rad])",
+          [](R r) { return r.disturbance_channel(1); }),
+      col("dist_hat_v", "observer estimate of dist_v (D d_hat + b_hat; 0 when off)",
+          [](R r) { return r.diagnostics.channel_estimate(0); }),
+      col("dist_hat_w", "observer estimate of dist_w",
+          [](R r) { return r.diagnostics.channel_estimate(1); }),
+      col("bias_hat_v", "bias mode estimate b_hat, first channel (observer.bias_state)",
+          [](R r) { return r.diagnostics.bias_estimate(0); }),
+      col("bias_hat_w", "bias mode estimate b_hat, second channel",
+          [](R r) { return r.diagnostics.bias_estimate(1); }),
+      col("frequency_scale_hat", "estimated common frequency scale (1 without adaptation)",
+          [](R r) { return r.diagnostics.frequency_scale; }),
+      col("ff_planned", "1 when u_d was planned inside the MPC (mpc.feedforward = planned)",
+          [](R r) { return r.diagnostics.feedforward_planned; }),
   };
 }
 
@@ -103,6 +119,11 @@ std::vector<CsvColumn> csvColumnsFor(const std::vector<StepRecord>& records) {
                       return r.diagnostics.zeta_hat[static_cast<size_t>(i)];
                     }});
   }
+  for (int i = 0; i < n; ++i) {
+    cols.push_back(
+        {"omega_hat_" + std::to_string(i + 1), "observer frequency of block i [rad/s]",
+         [i](const StepRecord& r) { return r.diagnostics.omega_hat[static_cast<size_t>(i)]; }});
+  }
   return cols;
 }
 
@@ -118,7 +139,9 @@ std::string csvColumnsMarkdown() {
   }
   md +=
       "| ... | `zeta_hat_<i>_a`, `zeta_hat_<i>_b` | the observer's estimate of harmonic block i "
-      "(i = 1..N), last, only when the observer runs |\n";
+      "(i = 1..N), last, only when the observer runs |\n"
+      "| ... | `omega_hat_<i>` | the observer's current frequency of block i [rad/s] (estimated "
+      "with observer.adapt_frequency, else nominal), after the zeta_hat columns |\n";
   return md;
 }
 

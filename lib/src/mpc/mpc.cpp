@@ -74,9 +74,10 @@ struct ModelPredictiveController::Impl {
 void ModelPredictiveController::Impl::coldStart() {
   Twist2 u = problem.previousInput();
   for (int j = 0; j < options.horizon; ++j) {
-    const Twist2 ff = problem.feedForward(j).cwiseMax(options.u_min).cwiseMin(options.u_max);
+    const Twist2 lo = problem.inputLower(j), hi = problem.inputUpper(j);
+    const Twist2 ff = problem.feedForward(j).cwiseMax(lo).cwiseMin(hi);
     u = ff.cwiseMax(u + options.du_min).cwiseMin(u + options.du_max);
-    start.col(j) = u.cwiseMax(options.u_min).cwiseMin(options.u_max);
+    start.col(j) = u.cwiseMax(lo).cwiseMin(hi);
   }
 }
 
@@ -130,7 +131,8 @@ int ModelPredictiveController::Impl::classify(const SolveSummary& s) {
     pre->inputs(x.data(), candidate);
     // The box is a constraint in z, met within kAcceptTol: make it exact.
     for (int j = 0; j < options.horizon; ++j) {
-      candidate.col(j) = candidate.col(j).cwiseMax(options.u_min).cwiseMin(options.u_max);
+      candidate.col(j) =
+          candidate.col(j).cwiseMax(problem.inputLower(j)).cwiseMin(problem.inputUpper(j));
     }
   } else {
     problem.inputsFromVariables(x.data(), candidate);
@@ -146,7 +148,7 @@ Twist2 ModelPredictiveController::Impl::safeStop(const Twist2& u_prev) const {
     if (u(c) > 0.0) u(c) = std::max(0.0, u(c) + options.du_min(c) * shift);
     if (u(c) < 0.0) u(c) = std::min(0.0, u(c) + options.du_max(c) * shift);
   }
-  return u.cwiseMax(options.u_min).cwiseMin(options.u_max);
+  return u.cwiseMax(problem.inputLower(0)).cwiseMin(problem.inputUpper(0));
 }
 
 ModelPredictiveController::ModelPredictiveController(const MpcOptions& options,
@@ -170,7 +172,8 @@ void ModelPredictiveController::reset() {
 
 MpcResult ModelPredictiveController::step(const MpcInput& in) {
   Impl& m = *impl_;
-  m.problem.update(in.pose, in.reference, in.preview, in.u_prev);
+  m.problem.update(in.pose, in.reference, in.preview, in.u_prev, in.input_offset, in.drift);
+  if (!m.pre) m.problem.bounds(m.lower, m.upper);  // the input bounds move with the offset
   MpcResult r;
   const bool warm = m.options.warm_start && m.has_plan;
   if (warm) {

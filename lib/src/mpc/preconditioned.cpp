@@ -4,12 +4,8 @@ namespace agtrack {
 
 PreconditionedNlp::PreconditionedNlp(MpcProblem& problem, const MpcOptions& options)
     : problem_(problem), N_(2 * options.horizon), llt_(2 * options.horizon) {
-  u_min_.resize(N_);
-  u_max_.resize(N_);
-  for (int j = 0; j < options.horizon; ++j) {
-    u_min_.segment<2>(2 * j) = options.u_min;
-    u_max_.segment<2>(2 * j) = options.u_max;
-  }
+  u_min_.setZero(N_);  // set from the problem's per-step bounds in prepare()
+  u_max_.setZero(N_);
   u_.setZero(N_);
   g_.setZero(N_);
   H_.setZero(N_, N_);
@@ -18,6 +14,10 @@ PreconditionedNlp::PreconditionedNlp(MpcProblem& problem, const MpcOptions& opti
 }
 
 void PreconditionedNlp::prepare(const Eigen::Matrix2Xd& U_ref, double* z0) {
+  for (int j = 0; j < N_ / 2; ++j) {
+    u_min_.segment<2>(2 * j) = problem_.inputLower(j);
+    u_max_.segment<2>(2 * j) = problem_.inputUpper(j);
+  }
   problem_.gaussNewtonHessian(U_ref, H_);
   H_.diagonal().array() += kRidge * (1.0 + H_.diagonal().maxCoeff());
   llt_.compute(H_);

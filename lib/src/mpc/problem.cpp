@@ -21,6 +21,8 @@ MpcProblem::MpcProblem(const MpcOptions& options, double control_period_s)
   Vs_ = options.V.topLeftCorner(s_, s_);
   feed_forward_.setZero(2, n_);
   ref_poses_.setZero(3, n_);
+  offset_.setZero(2, n_);
+  drift_.setZero(2, n_);
   U_.setZero(2, n_);
   gU_.setZero(2, n_);
   states_.setZero(s_, n_);
@@ -31,7 +33,26 @@ MpcProblem::MpcProblem(const MpcOptions& options, double control_period_s)
 }
 
 void MpcProblem::update(const Pose2& pose, const ReferenceSample& reference,
-                        const std::vector<ReferenceSample>* preview, const Twist2& u_prev) {
+                        const std::vector<ReferenceSample>* preview, const Twist2& u_prev,
+                        const Eigen::Matrix2Xd* input_offset, const Eigen::Matrix2Xd* drift) {
+  for (const Eigen::Matrix2Xd* m : {input_offset, drift}) {
+    if (m && m->cols() != n_) {
+      throw std::invalid_argument(
+          "MpcProblem::update: a disturbance forecast must have horizon = " + std::to_string(n_) +
+          " columns, got " + std::to_string(m->cols()));
+    }
+  }
+  if (drift && unicycle_) {
+    throw std::invalid_argument(
+        "MpcProblem::update: an error-state drift needs the polar model (mpc.model = polar)");
+  }
+  if (input_offset) {
+    offset_ = *input_offset;
+  } else {
+    offset_.setZero();
+  }
+  has_drift_ = drift != nullptr;
+  if (drift) drift_ = *drift;
   const bool have_preview = preview && static_cast<int>(preview->size()) == n_;
   if (!have_preview && (unicycle_ || preview)) {
     throw std::invalid_argument(
@@ -97,8 +118,8 @@ void MpcProblem::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   upper.resize(dimension());
   if (!literal_) {
     for (int j = 0; j < n_; ++j) {
-      lower.segment<2>(2 * j) = options_.u_min;
-      upper.segment<2>(2 * j) = options_.u_max;
+      lower.segment<2>(2 * j) = inputLower(j);
+      upper.segment<2>(2 * j) = inputUpper(j);
     }
     return;
   }
@@ -125,6 +146,7 @@ void MpcProblem::rollout(const Eigen::Matrix2Xd& U, bool jacobians) {
     for (int j = 0; j < n_; ++j) {
       p += G_ * U.col(j);
       p(1) -= feed_forward_(1, j) * dt_;
+      if (has_drift_) p += drift_.col(j);
       states_.col(j) = p;
     }
     return;

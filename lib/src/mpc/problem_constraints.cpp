@@ -32,8 +32,8 @@ void MpcProblem::literalInequalities(const double* x, double* c, double* jac) co
     for (int ch = 0; ch < 2; ++ch) {
       const int r = 2 * j + ch;
       const double du = x[r], gamma = x[n2 + r];
-      c[r] = U_(ch, j) - options_.u_max(ch);
-      c[n2 + r] = options_.u_min(ch) - U_(ch, j);
+      c[r] = U_(ch, j) - (options_.u_max(ch) + offset_(ch, j));
+      c[n2 + r] = options_.u_min(ch) + offset_(ch, j) - U_(ch, j);
       c[2 * n2 + r] = du - options_.du_max(ch) - gamma * options_.c_max(ch);
       c[3 * n2 + r] = options_.du_min(ch) + gamma * options_.c_min(ch) - du;
       if (!jac) continue;

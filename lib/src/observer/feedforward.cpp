@@ -10,7 +10,8 @@ namespace agtrack {
 
 Twist2 velocityFeedforward(const Eigen::Vector2d& B_u, double d_hat) { return B_u * d_hat; }
 
-PolarFeedforward polarFeedforward(double alpha, double T, double d_hat, double min_abs_cos) {
+PolarFeedforward polarFeedforward(double alpha, double T, const Eigen::Vector2d& delta_hat,
+                                  double min_abs_cos) {
   if (!(T > 0.0) || !std::isfinite(T)) {
     throw std::invalid_argument("polarFeedforward: sample period T = " + std::to_string(T) +
                                 " must be finite and > 0");
@@ -22,13 +23,13 @@ PolarFeedforward polarFeedforward(double alpha, double T, double d_hat, double m
   }
   const Eigen::Matrix2d G = polarInputMatrix(alpha, T);
   PolarFeedforward out;
-  // G is diagonal, so G^-1 D d_hat is two scalar divisions; the e row is G(0,0) = -T cos(alpha).
-  out.u_d(1) = d_hat / G(1, 1);
+  // G is diagonal, so G^-1 delta_hat is two scalar divisions; the e row is G(0,0) = -T cos(alpha).
+  out.u_d(1) = delta_hat(1) / G(1, 1);
   if (std::abs(std::cos(alpha)) < min_abs_cos) {
     out.guarded = true;
     out.u_d(0) = 0.0;
   } else {
-    out.u_d(0) = d_hat / G(0, 0);
+    out.u_d(0) = delta_hat(0) / G(0, 0);
   }
   return out;
 }

@@ -1,4 +1,4 @@
-// Reading [disturbance] and [observer] from a Config.
+// Reading [disturbance] (the plant's truth) from a Config.
 #include <string>
 
 #include "../io/options_table.hpp"
@@ -66,6 +66,14 @@ UnmodeledDisturbance unmodeledFromConfig(const Config& c) {
 
 }  // namespace
 
+std::vector<HarmonicBlock> disturbanceBlocksFromConfig(const Config& c, double T) {
+  std::vector<HarmonicBlock> blocks;
+  for (int i = 1; i <= kMaxHarmonicBlocks; ++i) {
+    if (blockMentioned(c, i)) blocks.push_back(blockFromConfig(c, i, T));
+  }
+  return blocks;
+}
+
 DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
   DisturbanceOptions d;
   d.enabled = c.getBool("disturbance", "enabled");
@@ -76,9 +84,7 @@ DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
   d.pose_noise_xy_m = c.getDouble("disturbance", "pose_noise_xy_m");
   d.pose_noise_theta_rad = c.getDouble("disturbance", "pose_noise_theta_rad");
   d.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
-  for (int i = 1; i <= kMaxHarmonicBlocks; ++i) {
-    if (blockMentioned(c, i)) d.blocks.push_back(blockFromConfig(c, i, T));
-  }
+  d.blocks = disturbanceBlocksFromConfig(c, T);
   d.unmodeled = unmodeledFromConfig(c);
   if (d.enabled && d.blocks.empty()) {
     throw ConfigError(c.source() +
@@ -91,30 +97,6 @@ DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
     throw ConfigError(c.source() + ": " + e.what());
   }
   return d;
-}
-
-std::optional<HarmonicObserver> observerFromConfig(const Config& c, const DisturbanceOptions& d,
-                                                   int output_dim) {
-  if (!c.getBool("observer", "enabled")) return std::nullopt;
-  if (d.blocks.empty()) {
-    throw ConfigError(c.source() +
-                      " [observer] enabled = true needs the disturbance blocks "
-                      "(the observer's exosystem model) in [disturbance]");
-  }
-  ObserverOptions o;
-  o.gain = c.getString("observer", "gain") == "kalman" ? ObserverOptions::Gain::kKalman
-                                                       : ObserverOptions::Gain::kFixed;
-  o.process_std = c.getDouble("observer", "process_std");
-  o.measurement_std = c.getDouble("observer", "measurement_std");
-  o.initial_std = c.getDouble("observer", "initial_std");
-  o.pole_radius = c.getDouble("observer", "pole_radius");
-  try {
-    const Exosystem model(d.blocks, d.allow_unstable);
-    checkObservable(model, c.getDouble("simulation", "period_s"));  // messages in rad/s
-    return HarmonicObserver(model, output_dim, o);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(c.source() + ": " + e.what());
-  }
 }
 
 }  // namespace agtrack

@@ -54,7 +54,26 @@ std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::stri
                                            c.getDouble("reference", "s_curve_wavelength_m"));
 }
 
-std::unique_ptr<Controller> buildController(const Config& c, const DisturbanceOptions& d) {
+namespace {
+
+// The one-step model of the observer's innovation. The pose model is exact for a disturbance in
+// the velocity channel; the paper's polar model (eq. 12) ignores the target's motion (erratum 3),
+// which then biases d_hat, but it is where an error-state disturbance is defined.
+ObserverModel observerModel(const Config& c, const ObserverBelief& belief) {
+  const std::string innovation = c.getString("observer", "innovation");
+  const bool error_state = belief.channel == DisturbanceChannel::kErrorState;
+  if (innovation == "pose" && error_state) {
+    throw ConfigError(c.source() +
+                      " [observer] innovation = pose: an error-state disturbance (channel = "
+                      "error_state) enters the polar error, not the pose; use polar or auto");
+  }
+  if (innovation == "polar" || (innovation == "auto" && error_state)) return ObserverModel::kPolar;
+  return ObserverModel::kUnicycle;
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> buildController(const Config& c) {
   const bool mpc = c.getString("controller", "type") == "mpc";
   std::unique_ptr<Controller> feedback;
   if (mpc) {
@@ -66,16 +85,22 @@ std::unique_ptr<Controller> buildController(const Config& c, const DisturbanceOp
     g.ktheta = c.getDouble("kanayama", "ktheta");
     feedback = std::make_unique<KanayamaController>(g);
   }
-  const ObserverModel model = mpc && c.getString("mpc", "model") == "polar"
-                                  ? ObserverModel::kPolar
-                                  : ObserverModel::kUnicycle;
-  auto observer = observerFromConfig(c, d, model == ObserverModel::kPolar ? 2 : 3);
+  const ObserverBelief belief = observerBeliefFromConfig(c);
+  const ObserverModel model = observerModel(c, belief);
+  auto observer = observerFromConfig(c, belief, model == ObserverModel::kPolar ? 2 : 3);
   if (!observer) return feedback;
   CompensationOptions co;
   co.model = model;
-  co.channel = d.channel;
-  co.B_u = d.B_u;
+  co.channel = belief.channel;
   co.min_abs_cos = c.getDouble("observer", "min_abs_cos");
+  if (mpc && c.getString("mpc", "feedforward") == "planned") {
+    const MpcOptions mo = mpcOptionsFromConfig(c);
+    co.feedforward = FeedforwardMode::kPlanned;
+    co.horizon = mo.horizon;
+    co.steps_per_prediction =
+        static_cast<int>(std::lround(mo.predictionPeriod(c.getDouble("simulation", "period_s")) /
+                                     c.getDouble("simulation", "period_s")));
+  }
   try {
     return std::make_unique<HybridController>(std::move(feedback), std::move(observer), co,
                                               c.getDouble("simulation", "period_s"));
@@ -137,7 +162,7 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
                            " s, before simulation.duration_s; the target then stands still");
     }
   }
-  s.controller = buildController(c, s.loop.disturbance);
+  s.controller = buildController(c);
   s.steady_state_start_s = c.getDouble("metrics", "steady_state_start_s");
   if (s.steady_state_start_s >= s.loop.duration_s) {
     throw ConfigError(c.source() + " [metrics] steady_state_start_s must be below duration_s");
@@ -147,9 +172,28 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
 
 namespace {
 
-// RMS of d - d_hat and of d, overall and over the steady-state window.
+// The observer's final frequencies, and the post-hoc feed-forward steps that the robot limits
+// clipped.
+void addObserverMetrics(const std::vector<StepRecord>& records, Metrics& m) {
+  int clipped = 0;
+  for (const auto& r : records) {
+    const ControlDiagnostics& d = r.diagnostics;
+    clipped += r.saturated && !d.feedforward_planned && !d.u_feedforward.isZero(0.0);
+  }
+  m.add("feedforward_clipped_steps", clipped);
+  if (records.empty() || records.back().diagnostics.harmonics == 0) return;
+  const ControlDiagnostics& last = records.back().diagnostics;
+  m.add("frequency_scale_hat_final", last.frequency_scale);
+  for (int i = 0; i < last.harmonics; ++i) {
+    m.add("omega_hat_" + std::to_string(i + 1) + "_final_radps",
+          last.omega_hat[static_cast<size_t>(i)]);
+  }
+}
+
+// RMS of d - d_hat and of d, overall and over the steady-state window; the same for the channel
+// disturbance delta (what the feed-forward compensates, bias and unmodelled terms included).
 void addDisturbanceMetrics(const std::vector<StepRecord>& records, double ss_start, Metrics& m) {
-  double e2 = 0, d2 = 0, e2_ss = 0, d2_ss = 0;
+  double e2 = 0, d2 = 0, e2_ss = 0, d2_ss = 0, c2_ss = 0, ce2_ss = 0;
   int n_ss = 0;
   for (const auto& r : records) {
     const double e = r.disturbance - r.diagnostics.d_hat;
@@ -158,6 +202,8 @@ void addDisturbanceMetrics(const std::vector<StepRecord>& records, double ss_sta
     if (r.t >= ss_start - 1e-9) {
       e2_ss += e * e;
       d2_ss += r.disturbance * r.disturbance;
+      c2_ss += r.disturbance_channel.squaredNorm();
+      ce2_ss += (r.disturbance_channel - r.diagnostics.channel_estimate).squaredNorm();
       ++n_ss;
     }
   }
@@ -166,6 +212,9 @@ void addDisturbanceMetrics(const std::vector<StepRecord>& records, double ss_sta
   m.add("rms_disturbance_estimation_error", std::sqrt(e2 / n));
   m.add("rms_disturbance_ss", std::sqrt(d2_ss / std::max(1, n_ss)));
   m.add("rms_disturbance_estimation_error_ss", std::sqrt(e2_ss / std::max(1, n_ss)));
+  m.add("rms_channel_disturbance_ss", std::sqrt(c2_ss / std::max(1, n_ss)));
+  m.add("rms_channel_disturbance_estimation_error_ss", std::sqrt(ce2_ss / std::max(1, n_ss)));
+  addObserverMetrics(records, m);
 }
 
 }  // namespace

@@ -191,16 +191,18 @@ TEST(DisturbanceConfig, UnobservableObserverModelIsRefused) {
   Config c = withDisturbance(
       "freq_radps_1 = 1.0\nm1 = [1 0]\nfreq_radps_2 = 1.0\nm2 = [0 1]\n[observer]\nenabled = "
       "true\n");
-  const DisturbanceOptions d = disturbanceFromConfig(c, 0.02);
-  expectConfigError([&] { observerFromConfig(c, d, 3); },
+  expectConfigError([&] { observerFromConfig(c, observerBeliefFromConfig(c), 3); },
                     {"d.ini", "blocks 1 and 2", "same frequency"});
 }
 
-TEST(DisturbanceConfig, ErrorStateChannelWithTheUnicycleObserverIsRefused) {
+TEST(DisturbanceConfig, ErrorStateChannelWithThePoseInnovationIsRefused) {
   Config c = Config::embeddedDefault();
   c.set("controller.type=kanayama");
   c.set("disturbance.channel=error_state");
-  expectConfigError([&] { buildScenario(c); }, {"error_state", "polar"});
+  c.set("observer.innovation=pose");
+  expectConfigError([&] { buildScenario(c); }, {"innovation = pose", "error_state", "polar"});
+  c.set("observer.innovation=auto");  // the polar innovation, where the disturbance enters
+  EXPECT_NO_THROW(buildScenario(c));
 }
 
 }  // namespace

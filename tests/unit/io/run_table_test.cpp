@@ -60,9 +60,9 @@ TEST(RunTable, FromRecordsHasTheCsvColumnsAndValues) {
   const RunTable table = runTableFromRecords(records, "sim");
   const auto columns = csvColumnsFor(records);
   ASSERT_EQ(table.columns.size(), columns.size());
-  ASSERT_EQ(columns.size(), csvColumns().size() + 12);  // + zeta_hat of the 6 paper blocks
+  ASSERT_EQ(columns.size(), csvColumns().size() + 18);  // + zeta_hat, omega_hat of 6 blocks
   for (size_t c = 0; c < columns.size(); ++c) EXPECT_EQ(table.columns[c], columns[c].name);
-  EXPECT_EQ(table.columns.back(), "zeta_hat_6_b");
+  EXPECT_EQ(table.columns.back(), "omega_hat_6");
   ASSERT_EQ(table.rows(), records.size());
   EXPECT_EQ(records.size(), 150u);
   EXPECT_EQ(table.col("x")[10], records[10].pose(0));

@@ -34,7 +34,7 @@ TEST(Feedforward, PolarSolvesGTimesUdEqualsDTimesDhat) {
   const double T = 0.02;
   for (int trial = 0; trial < 100; ++trial) {
     const double alpha = angle(rng), d_hat = dist(rng);
-    const PolarFeedforward ff = polarFeedforward(alpha, T, d_hat, 0.1);
+    const PolarFeedforward ff = polarFeedforward(alpha, T, Eigen::Vector2d::Constant(d_hat), 0.1);
     if (std::abs(std::cos(alpha)) < 0.1) continue;
     ASSERT_FALSE(ff.guarded);
     const Eigen::Vector2d Gu = polarInputMatrix(alpha, T) * ff.u_d;
@@ -50,17 +50,19 @@ TEST(Feedforward, PolarSolvesGTimesUdEqualsDTimesDhat) {
 
 TEST(Feedforward, PolarDropsDistanceChannelWhenCosAlphaIsSmall) {
   const double T = 0.02, d_hat = 0.05;
-  const PolarFeedforward ff = polarFeedforward(kPi / 2 - 0.01, T, d_hat, 0.05);
+  const PolarFeedforward ff =
+      polarFeedforward(kPi / 2 - 0.01, T, Eigen::Vector2d::Constant(d_hat), 0.05);
   EXPECT_TRUE(ff.guarded);
   EXPECT_EQ(ff.u_d(0), 0.0);
   EXPECT_DOUBLE_EQ(ff.u_d(1), d_hat / T);
   // Exactly at pi/2 (cos = 6e-17) there is no division by ~0 either.
-  const PolarFeedforward at = polarFeedforward(kPi / 2, T, d_hat, 1e-3);
+  const PolarFeedforward at = polarFeedforward(kPi / 2, T, Eigen::Vector2d::Constant(d_hat), 1e-3);
   EXPECT_TRUE(at.guarded);
   EXPECT_TRUE(at.u_d.allFinite());
   // Just above the threshold the compensation is active.
   const double alpha = std::acos(0.06);
-  const PolarFeedforward active = polarFeedforward(alpha, T, d_hat, 0.05);
+  const PolarFeedforward active =
+      polarFeedforward(alpha, T, Eigen::Vector2d::Constant(d_hat), 0.05);
   EXPECT_FALSE(active.guarded);
   EXPECT_NEAR(active.u_d(0), -d_hat / (T * 0.06), 1e-9);
 }
@@ -68,7 +70,7 @@ TEST(Feedforward, PolarDropsDistanceChannelWhenCosAlphaIsSmall) {
 TEST(Feedforward, PolarRejectsBadArguments) {
   auto message = [](double T, double min_abs_cos) -> std::string {
     try {
-      polarFeedforward(0.0, T, 0.1, min_abs_cos);
+      polarFeedforward(0.0, T, Eigen::Vector2d::Constant(0.1), min_abs_cos);
     } catch (const std::invalid_argument& e) {
       return e.what();
     }

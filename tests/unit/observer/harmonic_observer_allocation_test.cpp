@@ -55,7 +55,7 @@ long allocationsPerRun(ObserverOptions::Gain gain, int output_dim, int steps) {
     exo.step();
     sink += obs.estimate() + obs.harmonicEstimate(k % 6) + obs.gainNorm();
     sink += velocityFeedforward(Eigen::Vector2d(1.0, 1.0), obs.estimate())(0);
-    sink += polarFeedforward(0.1 * k, kT, obs.estimate(), 0.1).u_d(1);
+    sink += polarFeedforward(0.1 * k, kT, Eigen::Vector2d::Constant(obs.estimate()), 0.1).u_d(1);
   }
   g_counting = false;
   EXPECT_TRUE(std::isfinite(sink));
@@ -79,6 +79,40 @@ TEST(HarmonicObserverAllocation, KalmanStepsDoNotAllocate) {
 
 TEST(HarmonicObserverAllocation, FixedGainStepsDoNotAllocate) {
   EXPECT_EQ(allocationsPerRun(ObserverOptions::Gain::kFixed, 3, 200), 0);
+}
+
+}  // namespace
+}  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+// The bias mode and the frequency estimator (extended Kalman filter) with a 3 x 2 H and the
+// horizon forecast the planned feed-forward asks for every step.
+TEST(HarmonicObserverAllocation, CopingStepsAndForecastsDoNotAllocate) {
+  Exosystem exo(paperDisturbanceBlocks({0.1, 0.0}));
+  ObserverOptions o;
+  o.bias_state = true;
+  o.adapt_frequency = true;
+  o.block_process_std = 1e-5;
+  HarmonicObserver obs(exo, 3, o);
+  Eigen::Matrix<double, 3, 2> H = Eigen::Matrix<double, 3, 2>::Zero();
+  Eigen::Vector3d y = Eigen::Vector3d::Zero();
+  Eigen::Matrix2Xd forecast(2, 20);
+  double sink = 0.0;
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < 200; ++k) {
+    H << kT * std::cos(0.01 * k), 0.0, kT * std::sin(0.01 * k), 0.0, 0.0, kT;
+    y = H * Eigen::Vector2d::Constant(exo.output());
+    obs.update(y, H);
+    exo.step();
+    obs.channelForecast(20, 1, forecast);
+    sink += obs.channelEstimate().sum() + forecast.sum() + obs.frequencyScale();
+  }
+  g_counting = false;
+  EXPECT_TRUE(std::isfinite(sink));
+  EXPECT_EQ(g_allocations, 0);
 }
 
 }  // namespace

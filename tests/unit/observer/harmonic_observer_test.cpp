@@ -261,7 +261,7 @@ TEST(HarmonicObserver, UpdateRefusesWrongDimensions) {
   HarmonicObserver obs(threeHarmonics(), 3);
   EXPECT_EQ(
       invalidArgumentMessage([&] { obs.update(Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones()); }),
-      "HarmonicObserver: H must be 3 x 1 (output_dim x 1), got 2 x 1");
+      "HarmonicObserver: H must be 3 x 1 (output_dim x channels), got 2 x 1");
   EXPECT_EQ(
       invalidArgumentMessage([&] { obs.update(Eigen::Vector2d::Zero(), Eigen::Vector3d::Ones()); }),
       "HarmonicObserver::update: y must have 3 entries (output_dim), got 2");

@@ -10,6 +10,14 @@
 
 namespace agtrack {
 
+/// The disturbance estimate propagated over the MPC's horizon (n prediction steps), for a
+/// feed-forward planned inside the MPC: the MPC bounds the applied command u = u_m - input, and
+/// adds `drift` (error-state channel) to its predicted error state.
+struct DisturbanceForecast {
+  Eigen::Matrix2Xd input;  ///< u_d(k + j) (2 x n): the feed-forward part of the applied command
+  Eigen::Matrix2Xd drift;  ///< predicted error-state disturbance (2 x n), or empty
+};
+
 /// What a controller sees at step k. References are valid for the duration of the call.
 struct ControlContext {
   int k = 0;                                  ///< step index
@@ -19,6 +27,8 @@ struct ControlContext {
   ReferenceSample reference;                  ///< the reference at t, as received
   const Reference* preview_source = nullptr;  ///< for a full preview; null = current state only
   Twist2 last_command = Twist2::Zero();       ///< command applied at step k-1
+  /// Set by the hybrid controller when the feed-forward is planned inside the MPC; else null.
+  const DisturbanceForecast* forecast = nullptr;
 };
 
 /// Harmonic blocks whose estimates a step record can hold ([disturbance] z1..z12).
@@ -28,7 +38,13 @@ inline constexpr int kMaxHarmonics = 12;
 struct ControlDiagnostics {
   Twist2 u_feedback = Twist2::Zero();     ///< u_m: the feedback part
   Twist2 u_feedforward = Twist2::Zero();  ///< u_d: the disturbance compensation (u = u_m - u_d)
-  double d_hat = 0.0;                     ///< disturbance estimate
+  double d_hat = 0.0;                     ///< disturbance estimate (harmonic part)
+  /// Estimate of the channel disturbance delta = D d + b that u_d compensates.
+  Eigen::Vector2d channel_estimate = Eigen::Vector2d::Zero();
+  Eigen::Vector2d bias_estimate = Eigen::Vector2d::Zero();  ///< b_hat (bias_state)
+  double frequency_scale = 1.0;                             ///< estimated common scale s
+  std::array<double, kMaxHarmonics> omega_hat{};  ///< current frequency of each block [rad/s]
+  bool feedforward_planned = false;               ///< u_d planned inside the MPC
   double solve_time_s = 0.0;
   int solver_status = 0;  ///< 0 = ok / not applicable; see mpc/solver.hpp for the codes
   int iterations = 0;

@@ -17,11 +17,21 @@ enum class ObserverModel {
   kPolar,     ///< p = [e, theta_e] (2 outputs), f = eq. 12 with alpha frozen (paper)
 };
 
+/// Where the feed-forward u_d enters.
+enum class FeedforwardMode {
+  kPost,     ///< the paper's Remark 4: u = u_m - u_d after the feedback law (then saturated)
+  kPlanned,  ///< inside the MPC: its bounds apply to u_m - u_d over the horizon, with the
+             ///< observer's estimate propagated forward (needs an MPC feedback law)
+};
+
+/// The controller's beliefs about how the disturbance enters (never the plant's truth).
 struct CompensationOptions {
   ObserverModel model = ObserverModel::kUnicycle;
   DisturbanceChannel channel = DisturbanceChannel::kVelocity;
-  Eigen::Vector2d B_u{1.0, 1.0};
-  double min_abs_cos = 0.2;  ///< polar feed-forward guard
+  double min_abs_cos = 0.2;  ///< polar feed-forward guard (kPost)
+  FeedforwardMode feedforward = FeedforwardMode::kPost;
+  int horizon = 0;               ///< kPlanned: MPC prediction steps n
+  int steps_per_prediction = 1;  ///< kPlanned: dt_pred / T
 };
 
 /// u = u_m - u_d. Without an observer it is the feedback law alone (d_hat = 0).
@@ -38,6 +48,8 @@ class HybridController final : public Controller {
 
  private:
   void recordObserver(ControlDiagnostics& diagnostics) const;
+  Twist2 postFeedforward(const ControlContext& context, ControlDiagnostics& diagnostics) const;
+  void planForecast();
 
   std::unique_ptr<Controller> feedback_;
   std::optional<HarmonicObserver> observer_;
@@ -48,6 +60,9 @@ class HybridController final : public Controller {
   Eigen::Vector3d H3_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d innovation2_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d H2_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix<double, 3, 2> H32_ = Eigen::Matrix<double, 3, 2>::Zero();
+  Eigen::Matrix2d H22_ = Eigen::Matrix2d::Zero();
+  DisturbanceForecast forecast_;
 };
 
 }  // namespace agtrack

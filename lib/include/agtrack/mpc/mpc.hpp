@@ -40,6 +40,12 @@ struct MpcInput {
   /// kPolar only w_r is used and null means w_r constant. Must outlive the call.
   const std::vector<ReferenceSample>* preview = nullptr;
   Twist2 u_prev = Twist2::Zero();  ///< u_m(k-1), the feedback input applied at the last step
+  /// Planned feed-forward: u_d(k + j) (2 x n). The bounds then apply to u_m - u_d (the command
+  /// the robot receives) instead of u_m. Null = no offset. Must outlive the call.
+  const Eigen::Matrix2Xd* input_offset = nullptr;
+  /// Polar model: predicted drift of the error state per step (2 x n, the error-state channel's
+  /// disturbance forecast). Null = none.
+  const Eigen::Matrix2Xd* drift = nullptr;
 };
 
 struct MpcResult {

@@ -29,9 +29,14 @@ class MpcProblem final : public NlpCallbacks {
 
   /// Sets the data of step k: measured pose, reference at t, preview (n samples at
   /// t + (j+1) dt_pred; may be null for kPolar, which then holds w_r constant) and u_m(k-1).
-  /// Throws std::invalid_argument if a needed preview is missing or has the wrong size.
+  /// `input_offset` (2 x n or null) shifts the input bounds of step j by its column j (planned
+  /// feed-forward: u_min + u_d <= u_m <= u_max + u_d); `drift` (2 x n or null, kPolar only) is
+  /// added to the predicted error state at every step.
+  /// Throws std::invalid_argument if a needed preview is missing or a size is wrong.
   void update(const Pose2& pose, const ReferenceSample& reference,
-              const std::vector<ReferenceSample>* preview, const Twist2& u_prev);
+              const std::vector<ReferenceSample>* preview, const Twist2& u_prev,
+              const Eigen::Matrix2Xd* input_offset = nullptr,
+              const Eigen::Matrix2Xd* drift = nullptr);
 
   int horizon() const { return n_; }
   int stateDimension() const { return s_; }
@@ -43,6 +48,9 @@ class MpcProblem final : public NlpCallbacks {
   void inequalities(const double* x, double* c, double* jac) override;
 
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// Input bounds of prediction step j (u_min / u_max shifted by the input offset).
+  Twist2 inputLower(int j) const { return options_.u_min + offset_.col(j); }
+  Twist2 inputUpper(int j) const { return options_.u_max + offset_.col(j); }
   /// The input plan U (2 x n) encoded by x.
   void inputsFromVariables(const double* x, Eigen::Matrix2Xd& U) const;
   /// x encoding plan U (kLiteral: with the smallest admissible gamma).
@@ -81,6 +89,9 @@ class MpcProblem final : public NlpCallbacks {
   Eigen::Matrix3Xd ref_poses_;                    // preview poses (unicycle)
   Eigen::Vector2d p0_ = Eigen::Vector2d::Zero();  // polar state at k
   Eigen::Matrix2d G_ = Eigen::Matrix2d::Zero();   // polar input matrix, alpha frozen
+  Eigen::Matrix2Xd offset_;                       // input-bound shift per step (zero: none)
+  Eigen::Matrix2Xd drift_;                        // polar error-state drift per step
+  bool has_drift_ = false;
 
   // Workspace (preallocated; no allocation per call)
   Eigen::Matrix2Xd U_, gU_;

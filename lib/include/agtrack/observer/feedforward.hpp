@@ -20,9 +20,10 @@ struct PolarFeedforward {
   bool guarded = false;
 };
 
-/// Polar model, error_state channel (eq. 12: D d enters e and theta_e): u_d = G^-1 D d_hat with
-/// G = polarInputMatrix(alpha, T) = diag(-T cos(alpha), T), D = [1, 1]. Throws
-/// std::invalid_argument for T <= 0 or min_abs_cos outside (0, 1].
-PolarFeedforward polarFeedforward(double alpha, double T, double d_hat, double min_abs_cos);
+/// Polar model, error_state channel (eq. 12: the estimate delta_hat = D d_hat (+ b_hat) enters e
+/// and theta_e): u_d = G^-1 delta_hat with G = polarInputMatrix(alpha, T) = diag(-T cos(alpha),
+/// T). Throws std::invalid_argument for T <= 0 or min_abs_cos outside (0, 1].
+PolarFeedforward polarFeedforward(double alpha, double T, const Eigen::Vector2d& delta_hat,
+                                  double min_abs_cos);
 
 }  // namespace agtrack
