@@ -108,7 +108,12 @@ Usage:
       results/montecarlo_<CONFIG name>). The tables do not depend on the thread count
       (default: one per core), except the measured solve times (--set
       output.record_timing=false zeroes them).
-  compare, sweep and montecarlo show a progress bar on stderr unless --quiet.
+  agtrack robustness STUDY [--out DIR] [--threads N]
+      Cross every [case] of a study file (plant truth: what the simulated world does)
+      with every [controller] (what the controller is told); robustness.md states both
+      for every row, with the gain over the study's reference controller
+      (config/studies/*.ini; default DIR: results/robustness_<STUDY name>).
+  compare, sweep, montecarlo and robustness show a progress bar on stderr unless --quiet.
   agtrack options
       Print the reference of every configuration option (Markdown).
   agtrack columns
@@ -137,6 +142,7 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (cmd == "compare") return cli::compareCommand(args, out, err);
     if (cmd == "sweep") return cli::sweepCommand(args, out, err);
     if (cmd == "montecarlo") return cli::monteCarloCommand(args, out, err);
+    if (cmd == "robustness") return cli::robustnessCommand(args, out, err);
     if (cmd == "options") {
       out << optionsReferenceMarkdown();
       return kExitOk;

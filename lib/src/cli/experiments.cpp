@@ -10,6 +10,7 @@
 #include "agtrack/io/run_table.hpp"
 #include "agtrack/sim/batch.hpp"
 #include "agtrack/sim/monte_carlo.hpp"
+#include "agtrack/sim/robustness.hpp"
 #include "agtrack/sim/sweep.hpp"
 #include "agtrack/sim/variants.hpp"
 #include "cli_args.hpp"
@@ -128,6 +129,27 @@ int monteCarloCommand(const std::vector<std::string>& args, std::ostream& out, s
   writeFileAtomically((fs::path(dir) / "montecarlo.csv").string(), monteCarloCsv(summary));
   writeFileAtomically((fs::path(dir) / "montecarlo.md").string(), md);
   out << md << "agtrack: " << o.runs << " Monte Carlo runs written to " << dir << "\n";
+  return kExitOk;
+}
+
+int robustnessCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const CommandArgs a = parseCommandArgs(args, "robustness", {"--threads"});
+  if (a.positional.size() != 1) throw UsageError("'robustness' needs exactly one STUDY file");
+  if (!a.overrides.empty()) {
+    throw UsageError("'robustness' takes no --set: truth and beliefs belong in the study file");
+  }
+  const RobustnessStudy study = loadRobustnessStudy(a.positional.front());
+  const std::vector<Config> configs = studyConfigs(study);
+  const std::string dir =
+      a.out_dir.empty() ? "results/robustness_" + fs::path(a.positional.front()).stem().string()
+                        : a.out_dir;
+  prepareOutDir(dir);
+  const auto outcomes = runBatch(configs, threadsOf(a), progressBar(a, err), studyLabels(study));
+  const std::string md = robustnessMarkdown(study, outcomes);
+  writeFileAtomically((fs::path(dir) / "robustness.csv").string(), robustnessCsv(study, outcomes));
+  writeFileAtomically((fs::path(dir) / "robustness.md").string(), md);
+  out << md << "agtrack: " << study.cases.size() << " cases x " << study.controllers.size()
+      << " controllers written to " << dir << "\n";
   return kExitOk;
 }
 

@@ -10,5 +10,6 @@ namespace agtrack::cli {
 int compareCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int sweepCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int monteCarloCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int robustnessCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace agtrack::cli
