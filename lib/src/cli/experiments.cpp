@@ -70,8 +70,9 @@ int compareCommand(const std::vector<std::string>& args, std::ostream& out, std:
   prepareOutDir(dir);
   const auto outcomes = runBatch(configs, threadsOf(a), progressBar(a, err), names);
   writeRunsAndOverlay(dir, names, configs, outcomes);
-  const std::string md = comparisonMarkdown(names, outcomes);
-  writeFileAtomically((fs::path(dir) / "comparison.csv").string(), comparisonCsv(names, outcomes));
+  const std::vector<Metrics> metrics = metricsOf(outcomes);
+  const std::string md = comparisonMarkdown(names, metrics);
+  writeFileAtomically((fs::path(dir) / "comparison.csv").string(), comparisonCsv(names, metrics));
   writeFileAtomically((fs::path(dir) / "comparison.md").string(), md);
   out << md << "agtrack: comparison of " << names.size() << " variants written to " << dir << "\n";
   return kExitOk;
@@ -90,7 +91,7 @@ int sweepCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   prepareOutDir(dir);
   std::vector<std::string> labels;
   for (const auto& as : assignments) labels.push_back(describeAssignment(as));
-  const auto outcomes = runBatch(configs, threadsOf(a), progressBar(a, err), labels);
+  const auto outcomes = runBatchMetrics(configs, threadsOf(a), progressBar(a, err), labels);
   const std::string md = sweepMarkdown(axes, assignments, outcomes);
   writeFileAtomically((fs::path(dir) / "sweep.csv").string(),
                       sweepCsv(axes, assignments, outcomes));
@@ -120,7 +121,7 @@ int monteCarloCommand(const std::vector<std::string>& args, std::ostream& out, s
   const std::string dir =
       a.out_dir.empty() ? defaultOutDir(configName(a), "montecarlo_") : a.out_dir;
   prepareOutDir(dir);
-  const auto outcomes = runBatch(configs, threadsOf(a), progressBar(a, err));
+  const auto outcomes = runBatchMetrics(configs, threadsOf(a), progressBar(a, err));
   const MonteCarloSummary summary = summarize(outcomes);
   const std::string md = monteCarloMarkdown(summary);
   writeFileAtomically((fs::path(dir) / "montecarlo_runs.csv").string(),

@@ -8,9 +8,8 @@ namespace agtrack::cli {
 
 namespace {
 
-double metricOr(const RunOutcome& o, const char* name, double scale) {
-  return o.metrics.has(name) ? o.metrics.get(name) * scale
-                             : std::numeric_limits<double>::quiet_NaN();
+double metricOr(const Metrics& m, const char* name, double scale) {
+  return m.has(name) ? m.get(name) * scale : std::numeric_limits<double>::quiet_NaN();
 }
 
 void panel(Axes& ax, const std::vector<double>& x, const std::vector<double>& y,
@@ -34,10 +33,10 @@ void panel(Axes& ax, const std::vector<double>& x, const std::vector<double>& y,
 
 }  // namespace
 
-void writeParetoPlot(const std::string& path, const std::vector<RunOutcome>& outcomes,
+void writeParetoPlot(const std::string& path, const std::vector<Metrics>& runs,
                      const std::vector<bool>& front) {
   std::vector<double> err, effort, time;
-  for (const auto& o : outcomes) {
+  for (const auto& o : runs) {
     err.push_back(metricOr(o, "rms_position_error_m_ss", 1e3));
     effort.push_back(metricOr(o, "control_effort", 1.0));
     time.push_back(metricOr(o, "solve_time_median_s", 1e3));

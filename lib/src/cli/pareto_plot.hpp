@@ -4,13 +4,13 @@
 #include <string>
 #include <vector>
 
-#include "agtrack/sim/scenario.hpp"
+#include "agtrack/metrics/metrics.hpp"
 
 namespace agtrack::cli {
 
 /// Two panels: steady-state RMS error against control effort and against the median solve
 /// time; the Pareto-optimal configurations highlighted.
-void writeParetoPlot(const std::string& path, const std::vector<RunOutcome>& outcomes,
+void writeParetoPlot(const std::string& path, const std::vector<Metrics>& runs,
                      const std::vector<bool>& front);
 
 }  // namespace agtrack::cli

@@ -14,10 +14,11 @@ namespace {
 // Shared by the workers: the next index to claim, the results and the failures, each failure
 // stored at its run's index so the one reported does not depend on timing.
 struct BatchState {
-  BatchState(const std::vector<Config>& c, const std::function<void(int, int)>& p)
-      : configs(c), progress(p), outcomes(c.size()), errors(c.size()) {}
+  BatchState(const std::vector<Config>& c, const std::function<void(int, int)>& p, bool keep)
+      : configs(c), progress(p), keep_records(keep), outcomes(c.size()), errors(c.size()) {}
   const std::vector<Config>& configs;
   const std::function<void(int, int)>& progress;
+  const bool keep_records;
   std::vector<RunOutcome> outcomes;
   std::vector<std::exception_ptr> errors;
   std::atomic<std::size_t> next{0};
@@ -40,6 +41,7 @@ void work(BatchState& s) {
     if (i >= s.configs.size()) return;
     try {
       s.outcomes[i] = runScenario(s.configs[i]);
+      if (!s.keep_records) std::vector<StepRecord>().swap(s.outcomes[i].records);
       reportDone(s);
     } catch (...) {
       s.errors[i] = std::current_exception();
@@ -68,21 +70,14 @@ std::string runName(std::size_t i, std::size_t n, const std::vector<std::string>
   }
 }
 
-}  // namespace
-
-int batchThreadCount(int threads, int runs) {
-  if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
-  return std::max(1, std::min(threads, runs));
-}
-
-std::vector<RunOutcome> runBatch(const std::vector<Config>& configs, int threads,
-                                 const std::function<void(int, int)>& progress,
-                                 const std::vector<std::string>& labels) {
+std::vector<RunOutcome> runAll(const std::vector<Config>& configs, int threads,
+                               const std::function<void(int, int)>& progress,
+                               const std::vector<std::string>& labels, bool keep_records) {
   if (!labels.empty() && labels.size() != configs.size()) {
     throw std::invalid_argument("runBatch: " + std::to_string(labels.size()) + " labels for " +
                                 std::to_string(configs.size()) + " configs");
   }
-  BatchState state(configs, progress);
+  BatchState state(configs, progress, keep_records);
   const int n_threads = batchThreadCount(threads, static_cast<int>(configs.size()));
   if (n_threads == 1) {
     work(state);
@@ -96,6 +91,32 @@ std::vector<RunOutcome> runBatch(const std::vector<Config>& configs, int threads
     if (state.errors[i]) rethrowNamed(state.errors[i], runName(i, configs.size(), labels));
   }
   return std::move(state.outcomes);
+}
+
+}  // namespace
+
+int batchThreadCount(int threads, int runs) {
+  if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(1, std::min(threads, runs));
+}
+
+std::vector<RunOutcome> runBatch(const std::vector<Config>& configs, int threads,
+                                 const std::function<void(int, int)>& progress,
+                                 const std::vector<std::string>& labels) {
+  return runAll(configs, threads, progress, labels, true);
+}
+
+std::vector<Metrics> runBatchMetrics(const std::vector<Config>& configs, int threads,
+                                     const std::function<void(int, int)>& progress,
+                                     const std::vector<std::string>& labels) {
+  return metricsOf(runAll(configs, threads, progress, labels, false));
+}
+
+std::vector<Metrics> metricsOf(const std::vector<RunOutcome>& outcomes) {
+  std::vector<Metrics> metrics;
+  metrics.reserve(outcomes.size());
+  for (const auto& o : outcomes) metrics.push_back(o.metrics);
+  return metrics;
 }
 
 }  // namespace agtrack

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "agtrack/model/types.hpp"
+#include "agtrack/sim/batch.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
@@ -77,7 +78,10 @@ std::string stat(double v, const ReportColumn* column) {
 }  // namespace
 
 void MonteCarloOptions::validate() const {
-  if (runs < 1) throw ConfigError("Monte Carlo runs = " + std::to_string(runs) + ": must be >= 1");
+  if (runs < 1 || runs > kMaxBatchRuns) {
+    throw ConfigError("Monte Carlo runs = " + std::to_string(runs) + ": must be in [1, " +
+                      std::to_string(kMaxBatchRuns) + "]");
+  }
   if (!(std::isfinite(pose_offset_m) && pose_offset_m >= 0)) {
     throw ConfigError("Monte Carlo pose_offset_m = " + number(pose_offset_m) +
                       ": must be a finite number >= 0");
@@ -123,16 +127,16 @@ std::vector<std::string> monteCarloMetricNames() {
   return names;
 }
 
-MonteCarloSummary summarize(const std::vector<RunOutcome>& outcomes) {
+MonteCarloSummary summarize(const std::vector<Metrics>& runs) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
   MonteCarloSummary s;
-  s.runs = static_cast<int>(outcomes.size());
+  s.runs = static_cast<int>(runs.size());
   for (const auto& name : monteCarloMetricNames()) {
     MetricStatistics m;
     m.name = name;
     double sum = 0.0, worst = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      const double v = metricOrNan(outcomes[i].metrics, name);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const double v = metricOrNan(runs[i], name);
       if (!std::isfinite(v)) continue;
       ++m.count;
       sum += v;
@@ -143,8 +147,8 @@ MonteCarloSummary summarize(const std::vector<RunOutcome>& outcomes) {
     }
     m.mean = m.count > 0 ? sum / m.count : kNan;
     double ss = 0.0;  // two-pass: no cancellation for small spreads around large means
-    for (const auto& o : outcomes) {
-      const double v = metricOrNan(o.metrics, name);
+    for (const auto& run : runs) {
+      const double v = metricOrNan(run, name);
       if (std::isfinite(v)) ss += (v - m.mean) * (v - m.mean);
     }
     m.stddev = m.count > 1 ? std::sqrt(ss / (m.count - 1)) : (m.count == 1 ? 0.0 : kNan);
@@ -180,16 +184,15 @@ std::string monteCarloCsv(const MonteCarloSummary& summary) {
   return csv;
 }
 
-std::string monteCarloRunsCsv(const std::vector<RunOutcome>& outcomes) {
+std::string monteCarloRunsCsv(const std::vector<Metrics>& runs) {
   const std::vector<std::string> names = monteCarloMetricNames();
   std::string csv = "run";
   for (const auto& n : names) csv += "," + n;
   csv += "\n";
-  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
     csv += std::to_string(i + 1);
     for (const auto& n : names) {
-      csv += "," + (outcomes[i].metrics.has(n) ? formatCsvNumber(outcomes[i].metrics.get(n))
-                                               : std::string("n/a"));
+      csv += "," + (runs[i].has(n) ? formatCsvNumber(runs[i].get(n)) : std::string("n/a"));
     }
     csv += "\n";
   }

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <stdexcept>
 
 #include "agtrack/io/config.hpp"
+#include "agtrack/sim/batch.hpp"
+#include "agtrack/sim/scenario.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
@@ -37,11 +40,10 @@ std::string valueOf(const std::string& assignment) {
 }
 
 void requireSizes(const std::vector<std::vector<std::string>>& assignments,
-                  const std::vector<RunOutcome>& outcomes) {
-  if (assignments.size() != outcomes.size()) {
+                  const std::vector<Metrics>& runs) {
+  if (assignments.size() != runs.size()) {
     throw std::invalid_argument("sweep table: " + std::to_string(assignments.size()) +
-                                " combinations for " + std::to_string(outcomes.size()) +
-                                " outcomes");
+                                " combinations for " + std::to_string(runs.size()) + " runs");
   }
 }
 
@@ -65,6 +67,9 @@ GridAxis parseGridAxis(const std::string& text) {
     if (axis.values[i].empty()) {
       throw ConfigError(where + ": value " + std::to_string(i + 1) + " is empty");
     }
+    if (axis.values[i].find_first_of("\n\r") != std::string::npos) {
+      throw ConfigError(where + ": value " + std::to_string(i + 1) + " holds a line break");
+    }
     const auto earlier_end = axis.values.begin() + static_cast<std::ptrdiff_t>(i);
     if (std::find(axis.values.begin(), earlier_end, axis.values[i]) != earlier_end) {
       throw ConfigError(where + ": value '" + axis.values[i] + "' is listed twice");
@@ -80,6 +85,15 @@ std::vector<std::vector<std::string>> gridAssignments(const std::vector<GridAxis
         throw ConfigError("--set-grid: key '" + axes[a].key + "' is swept twice");
       }
     }
+  }
+  double combinations = 1.0;  // in floating point: 20 axes of 100 values must not overflow
+  for (const auto& axis : axes) combinations *= static_cast<double>(axis.values.size());
+  if (combinations > kMaxBatchRuns) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.6g", combinations);
+    throw ConfigError(std::string("--set-grid: the grid has ") + count +
+                      " combinations, more than the " + std::to_string(kMaxBatchRuns) +
+                      " runs an experiment may have");
   }
   std::vector<std::vector<std::string>> out = {{}};
   for (const auto& axis : axes) {  // each axis multiplies the list; later axes vary faster
@@ -102,21 +116,26 @@ std::string describeAssignment(const std::vector<std::string>& assignment) {
   return out.empty() ? "(base config)" : out;
 }
 
+Config gridConfig(const Config& base, const std::vector<std::vector<std::string>>& assignments,
+                  std::size_t i) {
+  try {
+    Config c = base;
+    for (const auto& a : assignments.at(i)) c.set(a);
+    buildScenario(c);  // cross-key checks now, not after hours of other runs
+    return c;
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("sweep combination " + std::to_string(i + 1) + "/" +
+                      std::to_string(assignments.size()) + " (" +
+                      describeAssignment(assignments[i]) + "): " + e.what());
+  }
+}
+
 std::vector<Config> gridConfigs(const Config& base,
                                 const std::vector<std::vector<std::string>>& assignments) {
   std::vector<Config> configs;
   configs.reserve(assignments.size());
   for (std::size_t i = 0; i < assignments.size(); ++i) {
-    try {
-      Config c = base;
-      for (const auto& a : assignments[i]) c.set(a);
-      buildScenario(c);  // cross-key checks now, not after hours of other runs
-      configs.push_back(std::move(c));
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError("sweep combination " + std::to_string(i + 1) + "/" +
-                        std::to_string(assignments.size()) + " (" +
-                        describeAssignment(assignments[i]) + "): " + e.what());
-    }
+    configs.push_back(gridConfig(base, assignments, i));
   }
   return configs;
 }
@@ -143,31 +162,30 @@ std::vector<bool> paretoFront(const std::vector<std::array<double, 3>>& points) 
   return front;
 }
 
-std::vector<bool> sweepParetoFront(const std::vector<RunOutcome>& outcomes) {
+std::vector<bool> sweepParetoFront(const std::vector<Metrics>& runs) {
   std::vector<std::array<double, 3>> points;
-  points.reserve(outcomes.size());
-  for (const auto& o : outcomes) {
-    points.push_back({metricOrNan(o.metrics, "rms_position_error_m_ss"),
-                      metricOrNan(o.metrics, "control_effort"),
-                      metricOrNan(o.metrics, "solve_time_median_s")});
+  points.reserve(runs.size());
+  for (const auto& m : runs) {
+    points.push_back({metricOrNan(m, "rms_position_error_m_ss"), metricOrNan(m, "control_effort"),
+                      metricOrNan(m, "solve_time_median_s")});
   }
   return paretoFront(points);
 }
 
 std::string sweepMarkdown(const std::vector<GridAxis>& axes,
                           const std::vector<std::vector<std::string>>& assignments,
-                          const std::vector<RunOutcome>& outcomes) {
-  requireSizes(assignments, outcomes);
-  const std::vector<bool> front = sweepParetoFront(outcomes);
+                          const std::vector<Metrics>& runs) {
+  requireSizes(assignments, runs);
+  const std::vector<bool> front = sweepParetoFront(runs);
   std::vector<std::string> header;
   for (const auto& a : axes) header.push_back(a.key);
   for (const auto& c : reportColumns()) header.emplace_back(c.md_header);
   header.emplace_back("pareto");
   std::string md = markdownRow(header) + markdownSeparator(header.size());
-  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
     std::vector<std::string> row;
     for (const auto& a : assignments[i]) row.push_back(valueOf(a));
-    for (const auto& c : reportColumns()) row.push_back(markdownCell(outcomes[i].metrics, c));
+    for (const auto& c : reportColumns()) row.push_back(markdownCell(runs[i], c));
     row.emplace_back(front[i] ? "*" : "");
     md += markdownRow(row);
   }
@@ -176,16 +194,16 @@ std::string sweepMarkdown(const std::vector<GridAxis>& axes,
 
 std::string sweepCsv(const std::vector<GridAxis>& axes,
                      const std::vector<std::vector<std::string>>& assignments,
-                     const std::vector<RunOutcome>& outcomes) {
-  requireSizes(assignments, outcomes);
-  const std::vector<bool> front = sweepParetoFront(outcomes);
+                     const std::vector<Metrics>& runs) {
+  requireSizes(assignments, runs);
+  const std::vector<bool> front = sweepParetoFront(runs);
   std::string csv;
   for (const auto& a : axes) csv += csvField(a.key) + ",";
   for (const auto& c : reportColumns()) csv += std::string(c.metric) + ",";
   csv += "pareto\n";
-  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
     for (const auto& a : assignments[i]) csv += csvField(valueOf(a)) + ",";
-    for (const auto& c : reportColumns()) csv += csvCell(outcomes[i].metrics, c) + ",";
+    for (const auto& c : reportColumns()) csv += csvCell(runs[i], c) + ",";
     csv += front[i] ? "1\n" : "0\n";
   }
   return csv;

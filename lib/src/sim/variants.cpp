@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "agtrack/io/config.hpp"
+#include "agtrack/sim/scenario.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
@@ -36,11 +37,10 @@ std::string joinNames(const std::vector<std::string>& names) {
   return out;
 }
 
-void requireSameLength(const std::vector<std::string>& names,
-                       const std::vector<RunOutcome>& outcomes) {
-  if (names.size() != outcomes.size()) {
+void requireSameLength(const std::vector<std::string>& names, const std::vector<Metrics>& runs) {
+  if (names.size() != runs.size()) {
     throw std::invalid_argument("comparison table: " + std::to_string(names.size()) +
-                                " names for " + std::to_string(outcomes.size()) + " outcomes");
+                                " names for " + std::to_string(runs.size()) + " runs");
   }
 }
 
@@ -105,13 +105,11 @@ std::vector<std::string> parseVariantList(const std::string& list) {
 }
 
 std::string comparisonMarkdown(const std::vector<std::string>& names,
-                               const std::vector<RunOutcome>& outcomes) {
-  requireSameLength(names, outcomes);
+                               const std::vector<Metrics>& runs) {
+  requireSameLength(names, runs);
   std::vector<std::size_t> order(names.size());
   std::iota(order.begin(), order.end(), 0);
-  auto key = [&](std::size_t i) {
-    return metricOrNan(outcomes[i].metrics, "rms_position_error_m_ss");
-  };
+  auto key = [&](std::size_t i) { return metricOrNan(runs[i], "rms_position_error_m_ss"); };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const double ka = key(a), kb = key(b);
     if (std::isnan(kb)) return !std::isnan(ka);
@@ -122,22 +120,20 @@ std::string comparisonMarkdown(const std::vector<std::string>& names,
   std::string md = markdownRow(header) + markdownSeparator(header.size());
   for (std::size_t r = 0; r < order.size(); ++r) {
     std::vector<std::string> row = {std::to_string(r + 1), names[order[r]]};
-    for (const auto& c : reportColumns())
-      row.push_back(markdownCell(outcomes[order[r]].metrics, c));
+    for (const auto& c : reportColumns()) row.push_back(markdownCell(runs[order[r]], c));
     md += markdownRow(row);
   }
   return md;
 }
 
-std::string comparisonCsv(const std::vector<std::string>& names,
-                          const std::vector<RunOutcome>& outcomes) {
-  requireSameLength(names, outcomes);
+std::string comparisonCsv(const std::vector<std::string>& names, const std::vector<Metrics>& runs) {
+  requireSameLength(names, runs);
   std::string csv = "variant";
   for (const auto& c : reportColumns()) csv += std::string(",") + c.metric;
   csv += "\n";
   for (std::size_t i = 0; i < names.size(); ++i) {
     csv += csvField(names[i]);
-    for (const auto& c : reportColumns()) csv += "," + csvCell(outcomes[i].metrics, c);
+    for (const auto& c : reportColumns()) csv += "," + csvCell(runs[i], c);
     csv += "\n";
   }
   return csv;

@@ -55,6 +55,26 @@ TEST(RunBatch, OutcomesAreBitIdenticalWithOneAndTwoThreads) {
   EXPECT_NE(one[0].metrics.get("rms_position_error_m"), one[1].metrics.get("rms_position_error_m"));
 }
 
+TEST(RunBatchMetrics, GivesTheMetricsOfRunBatchAndNamesFailures) {
+  const std::vector<Config> configs = mixedConfigs();
+  const auto full = runBatch(configs, 2);
+  const std::vector<Metrics> metrics = runBatchMetrics(configs, 2);
+  ASSERT_EQ(metrics.size(), configs.size());
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    RunOutcome metrics_only;
+    metrics_only.metrics = metrics[i];
+    metrics_only.records = full[i].records;
+    expectIdentical(full[i], metrics_only, "run " + std::to_string(i));
+  }
+  expectThrowWith<ConfigError>(
+      [&] {
+        std::vector<Config> bad = configs;
+        bad[2].set("metrics.steady_state_start_s=5");  // rejected by buildScenario
+        runBatchMetrics(bad, 2, {}, {"a", "b", "c", "d"});
+      },
+      {"run 3/4 (c):"});
+}
+
 TEST(RunBatch, ProgressCountsEveryRunInIncreasingOrder) {
   const Config base = applyVariant(shortRunConfig(), "kanayama");
   const std::vector<Config> configs(5, base);

@@ -26,7 +26,7 @@ MonteCarloOptions everything(std::uint64_t seed, int runs) {
 }
 
 std::string tables(const Config& base, const MonteCarloOptions& o, int threads) {
-  const auto outcomes = runBatch(monteCarloConfigs(base, o), threads);
+  const auto outcomes = runBatchMetrics(monteCarloConfigs(base, o), threads);
   const MonteCarloSummary s = summarize(outcomes);
   return monteCarloMarkdown(s) + monteCarloCsv(s) + monteCarloRunsCsv(outcomes);
 }
@@ -108,7 +108,9 @@ TEST(MonteCarloConfigs, PoseOffsetsHaveTheRequestedSpread) {
 TEST(MonteCarloOptions, InvalidValuesAreRejectedByName) {
   MonteCarloOptions o;
   o.runs = 0;
-  expectThrowWith<ConfigError>([&] { o.validate(); }, {"runs = 0", ">= 1"});
+  expectThrowWith<ConfigError>([&] { o.validate(); }, {"runs = 0", "[1, 100000]"});
+  o.runs = kMaxBatchRuns + 1;
+  expectThrowWith<ConfigError>([&] { o.validate(); }, {"runs = 100001", "[1, 100000]"});
   o.runs = 1;
   o.pose_offset_m = -0.1;
   expectThrowWith<ConfigError>([&] { o.validate(); }, {"pose_offset_m = -0.1"});
@@ -118,10 +120,10 @@ TEST(MonteCarloOptions, InvalidValuesAreRejectedByName) {
                                {"heading_offset_deg"});
 }
 
-RunOutcome withError(double v) {
-  RunOutcome o;
-  o.metrics.add("rms_position_error_m_ss", v);
-  return o;
+Metrics withError(double v) {
+  Metrics m;
+  m.add("rms_position_error_m_ss", v);
+  return m;
 }
 
 TEST(Summarize, MeanSampleStdAndWorstOfKnownValues) {
@@ -155,9 +157,9 @@ namespace agtrack {
 namespace {
 
 TEST(MonteCarloMarkdown, StepCountStatisticsKeepOneDecimal) {
-  std::vector<RunOutcome> outcomes(3);
+  std::vector<Metrics> outcomes(3);
   const double steps[] = {1, 2, 4};
-  for (int i = 0; i < 3; ++i) outcomes[i].metrics.add("slack_active_steps", steps[i]);
+  for (int i = 0; i < 3; ++i) outcomes[i].add("slack_active_steps", steps[i]);
   const std::string md = monteCarloMarkdown(summarize(outcomes));
   // mean 7/3, sample std sqrt(7/3) = 1.53, worst 4 (run 3).
   EXPECT_NE(md.find("| slack steps | 3 | 2.3 | 1.5 | 4.0 | 3 |"), std::string::npos) << md;

@@ -42,6 +42,8 @@ TEST(ParseGridAxis, MalformedEntriesAreRejected) {
                                {"'[' without a matching ']'"});
   expectThrowWith<ConfigError>([] { parseGridAxis("mpc.y=1 0]"); }, {"']' without a matching '['"});
   expectThrowWith<ConfigError>([] { parseGridAxis("mpc.horizon=5,5"); }, {"'5' is listed twice"});
+  expectThrowWith<ConfigError>([] { parseGridAxis("mpc.horizon=5,6\n7"); },
+                               {"value 2 holds a line break"});
 }
 
 TEST(GridAssignments, CartesianProductWithTheLastAxisFastest) {
@@ -50,6 +52,20 @@ TEST(GridAssignments, CartesianProductWithTheLastAxisFastest) {
                                         {"a.x=2", "b.y=p"}, {"a.x=2", "b.y=q"}, {"a.x=2", "b.y=r"}};
   EXPECT_EQ(g, expected);
   EXPECT_EQ(gridAssignments({}), (std::vector<Values>{Values{}}));
+}
+
+TEST(GridAssignments, GridsOfMoreThanTheRunLimitAreRejectedBeforeExpansion) {
+  const GridAxis ten = {"a.x", {"0", "1", "2", "3", "4", "5", "6", "7", "8", "9"}};
+  std::vector<GridAxis> axes;
+  for (const char* key : {"a.x", "b.x", "c.x", "d.x", "e.x"}) axes.push_back({key, ten.values});
+  EXPECT_EQ(gridAssignments(axes).size(), 100000u);  // exactly kMaxBatchRuns
+  axes.push_back({"f.x", {"0", "1"}});
+  expectThrowWith<ConfigError>([&] { gridAssignments(axes); },
+                               {"200000 combinations", "100000 runs"});
+  for (const char* key : {"g.x", "h.x", "i.x", "j.x", "k.x", "l.x", "m.x", "n.x", "o.x"}) {
+    axes.push_back({key, ten.values});  // 2e14 combinations: refused without building them
+  }
+  expectThrowWith<ConfigError>([&] { gridAssignments(axes); }, {"2e+14 combinations"});
 }
 
 TEST(GridAssignments, RepeatedKeyIsRejected) {
@@ -89,6 +105,15 @@ TEST(GridConfigs, InvalidCombinationIsNamedBeforeAnythingRuns) {
       {"combination 1/1 (mpc.horizn=5)", "horizn"});
 }
 
+TEST(GridConfig, OneCombinationAloneEqualsItsEntryOfTheGridAndKeepsItsIndex) {
+  const Config base = shortRunConfig();
+  const auto assignments = gridAssignments({parseGridAxis("mpc.horizon=5,8,-1")});
+  EXPECT_EQ(gridConfig(base, assignments, 1).effectiveIni(),
+            gridConfigs(base, {assignments[0], assignments[1]})[1].effectiveIni());
+  expectThrowWith<ConfigError>([&] { gridConfig(base, assignments, 2); },
+                               {"sweep combination 3/3 (mpc.horizon=-1)"});
+}
+
 TEST(ParetoFront, KnownExample) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<std::array<double, 3>> points = {
@@ -104,18 +129,18 @@ TEST(ParetoFront, KnownExample) {
   EXPECT_TRUE(paretoFront({}).empty());
 }
 
-RunOutcome outcome(double rms_ss, double effort, double solve) {
-  RunOutcome o;
-  o.metrics.add("rms_position_error_m_ss", rms_ss);
-  o.metrics.add("control_effort", effort);
-  o.metrics.add("solve_time_median_s", solve);
-  return o;
+Metrics outcome(double rms_ss, double effort, double solve) {
+  Metrics m;
+  m.add("rms_position_error_m_ss", rms_ss);
+  m.add("control_effort", effort);
+  m.add("solve_time_median_s", solve);
+  return m;
 }
 
 TEST(SweepTables, KeysLeadAndTheParetoRowsAreMarked) {
   const std::vector<GridAxis> axes = {{"mpc.horizon", {"5", "8"}}};
   const auto assignments = gridAssignments(axes);
-  const std::vector<RunOutcome> outcomes = {outcome(0.002, 1.0, 0.001), outcome(0.003, 2.0, 0.002)};
+  const std::vector<Metrics> outcomes = {outcome(0.002, 1.0, 0.001), outcome(0.003, 2.0, 0.002)};
   const std::string md = sweepMarkdown(axes, assignments, outcomes);
   EXPECT_EQ(md.rfind("| mpc.horizon | RMS pos. ss [mm] |", 0), 0u) << md;
   EXPECT_NE(md.find("| 5 | 2.000 |"), std::string::npos) << md;

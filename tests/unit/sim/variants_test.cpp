@@ -89,11 +89,11 @@ TEST(ParseVariantList, MalformedListsAreRejected) {
   expectThrowWith<ConfigError>([] { parseVariantList("mpc,pid"); }, {"'pid'", "known variants"});
 }
 
-RunOutcome withSteadyError(double rms_ss) {
-  RunOutcome o;
-  o.metrics.add("rms_position_error_m_ss", rms_ss);
-  o.metrics.add("control_effort", 0.0123456789012);
-  return o;
+Metrics withSteadyError(double rms_ss) {
+  Metrics m;
+  m.add("rms_position_error_m_ss", rms_ss);
+  m.add("control_effort", 0.0123456789012);
+  return m;
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -104,10 +104,10 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 TEST(ComparisonMarkdown, RowsAreRankedBySteadyStateErrorMissingLast) {
-  RunOutcome missing;  // no metrics at all
+  Metrics missing;  // no metrics at all
   const std::vector<std::string> names = {"a", "b", "c", "d"};
-  const std::vector<RunOutcome> outcomes = {withSteadyError(0.005), withSteadyError(0.002), missing,
-                                            withSteadyError(0.003)};
+  const std::vector<Metrics> outcomes = {withSteadyError(0.005), withSteadyError(0.002), missing,
+                                         withSteadyError(0.003)};
   const auto md = lines(comparisonMarkdown(names, outcomes));
   ASSERT_EQ(md.size(), 6u);
   EXPECT_NE(md[0].find("| rank | variant | RMS pos. ss [mm] |"), std::string::npos) << md[0];
@@ -129,7 +129,7 @@ TEST(ComparisonCsv, RowsKeepTheGivenOrderWithTenSignificantDigits) {
 
 TEST(ComparisonMarkdown, MismatchedSizesAreRejected) {
   EXPECT_THROW(comparisonMarkdown({"a"}, {}), std::invalid_argument);
-  EXPECT_THROW(comparisonCsv({}, {RunOutcome{}}), std::invalid_argument);
+  EXPECT_THROW(comparisonCsv({}, {Metrics{}}), std::invalid_argument);
 }
 
 }  // namespace

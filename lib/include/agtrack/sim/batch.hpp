@@ -10,6 +10,10 @@
 
 namespace agtrack {
 
+/// The most runs of one experiment (compare, sweep or Monte Carlo): about two CPU days of 60 s
+/// runs, and a bound on the memory of the run list.
+inline constexpr int kMaxBatchRuns = 100000;
+
 /// Runs runScenario(configs[i]) for every i on `threads` worker threads (<= 0: one per hardware
 /// thread) and returns the outcomes in the order of `configs`. Every run builds its own
 /// components from its own Config, so the outcomes do not depend on the thread count or on the
@@ -28,6 +32,15 @@ namespace agtrack {
 std::vector<RunOutcome> runBatch(const std::vector<Config>& configs, int threads,
                                  const std::function<void(int done, int total)>& progress = {},
                                  const std::vector<std::string>& labels = {});
+
+/// runBatch keeping only each run's metrics: every run's step records are dropped as soon as it
+/// finishes, so a batch of thousands of runs needs memory for its metrics only.
+std::vector<Metrics> runBatchMetrics(const std::vector<Config>& configs, int threads,
+                                     const std::function<void(int done, int total)>& progress = {},
+                                     const std::vector<std::string>& labels = {});
+
+/// The metrics of each outcome, in order.
+std::vector<Metrics> metricsOf(const std::vector<RunOutcome>& outcomes);
 
 /// The worker count runBatch uses for `threads` and `runs` (at least 1, at most `runs`).
 int batchThreadCount(int threads, int runs);

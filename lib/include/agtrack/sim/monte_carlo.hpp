@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "agtrack/io/config.hpp"
-#include "agtrack/sim/scenario.hpp"
+#include "agtrack/metrics/metrics.hpp"
 
 namespace agtrack {
 
@@ -20,7 +20,7 @@ struct MonteCarloOptions {
   bool random_disturbance_phase = false;
   bool noise = false;  ///< a different simulation.seed per run (odometry and pose noise)
 
-  /// Throws ConfigError naming the option: runs >= 1, offsets finite and >= 0.
+  /// Throws ConfigError naming the option: runs in [1, kMaxBatchRuns], offsets finite and >= 0.
   void validate() const;
 };
 
@@ -53,13 +53,13 @@ struct MonteCarloSummary {
 };
 
 /// Statistics over the runs, summed in run order (deterministic).
-MonteCarloSummary summarize(const std::vector<RunOutcome>& outcomes);
+MonteCarloSummary summarize(const std::vector<Metrics>& runs);
 
 /// Markdown: one row per metric with mean, std and worst (mm / ms / mrad as in the comparison).
 std::string monteCarloMarkdown(const MonteCarloSummary& summary);
 /// CSV: metric,count,mean,std,worst,worst_run in SI units, 10 significant digits.
 std::string monteCarloCsv(const MonteCarloSummary& summary);
 /// CSV with one row per run: run, then every summarised metric.
-std::string monteCarloRunsCsv(const std::vector<RunOutcome>& outcomes);
+std::string monteCarloRunsCsv(const std::vector<Metrics>& runs);
 
 }  // namespace agtrack

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "agtrack/io/config.hpp"
-#include "agtrack/sim/scenario.hpp"
+#include "agtrack/metrics/metrics.hpp"
 
 namespace agtrack {
 
@@ -33,13 +33,13 @@ std::vector<std::string> parseVariantList(const std::string& list);
 
 /// A Markdown table, one row per variant ranked by steady-state RMS position error (ties and
 /// missing values keep the given order, missing last), units in the header, "n/a" where a
-/// metric was not computed. `names` and `outcomes` have the same length.
+/// metric was not computed. `names` and `runs` (the metrics of each variant's run) have the same
+/// length.
 std::string comparisonMarkdown(const std::vector<std::string>& names,
-                               const std::vector<RunOutcome>& outcomes);
+                               const std::vector<Metrics>& runs);
 
 /// One row per variant in the given order: variant, then the metrics of the Markdown table in
 /// SI units (column names are the metric names), 10 significant digits.
-std::string comparisonCsv(const std::vector<std::string>& names,
-                          const std::vector<RunOutcome>& outcomes);
+std::string comparisonCsv(const std::vector<std::string>& names, const std::vector<Metrics>& runs);
 
 }  // namespace agtrack
