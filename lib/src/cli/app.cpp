@@ -137,6 +137,7 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (cmd == "compare") return cli::compareCommand(args, out, err);
     if (cmd == "sweep") return cli::sweepCommand(args, out, err);
     if (cmd == "montecarlo") return cli::monteCarloCommand(args, out, err);
+    if (cmd == "merge") return cli::mergeCommand(args, out);
     if (cmd == "options") {
       out << optionsReferenceMarkdown();
       return kExitOk;

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -16,13 +15,6 @@ namespace {
 
 constexpr int kMaxBlocks = 12;        // disturbance.zeta0_1 .. zeta0_12
 constexpr int kMaxSeed = 2147483647;  // simulation.seed range
-
-// Round-trip exact, so a zero offset leaves the value bit-identical.
-std::string number(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 struct RunDraws {
   double dx, dy, dtheta_deg;
@@ -50,6 +42,7 @@ RunDraws drawRun(const MonteCarloOptions& o, int i) {
   return d;
 }
 
+// Perturbed values are written round-trip exact, so a zero offset leaves a value bit-identical.
 void rotateDisturbancePhases(const Config& base, const RunDraws& d, Config& c) {
   for (int b = 1; b <= kMaxBlocks; ++b) {
     const std::string n = std::to_string(b);
@@ -62,8 +55,8 @@ void rotateDisturbancePhases(const Config& base, const RunDraws& d, Config& c) {
       continue;
     }
     const double ca = std::cos(d.phase[b - 1]), sa = std::sin(d.phase[b - 1]);
-    c.set("disturbance.zeta0_" + n + "=[" + number(ca * z(0) - sa * z(1)) + " " +
-          number(sa * z(0) + ca * z(1)) + "]");
+    c.set("disturbance.zeta0_" + n + "=[" + formatRoundTrip(ca * z(0) - sa * z(1)) + " " +
+          formatRoundTrip(sa * z(0) + ca * z(1)) + "]");
   }
 }
 
@@ -83,11 +76,11 @@ void MonteCarloOptions::validate() const {
                       std::to_string(kMaxBatchRuns) + "]");
   }
   if (!(std::isfinite(pose_offset_m) && pose_offset_m >= 0)) {
-    throw ConfigError("Monte Carlo pose_offset_m = " + number(pose_offset_m) +
+    throw ConfigError("Monte Carlo pose_offset_m = " + formatRoundTrip(pose_offset_m) +
                       ": must be a finite number >= 0");
   }
   if (!(std::isfinite(heading_offset_deg) && heading_offset_deg >= 0)) {
-    throw ConfigError("Monte Carlo heading_offset_deg = " + number(heading_offset_deg) +
+    throw ConfigError("Monte Carlo heading_offset_deg = " + formatRoundTrip(heading_offset_deg) +
                       ": must be a finite number >= 0");
   }
 }
@@ -101,11 +94,12 @@ Config monteCarloConfig(const Config& base, const MonteCarloOptions& o, int run)
   const RunDraws d = drawRun(o, run);
   Config c = base;
   if (o.pose_offset_m > 0) {
-    c.set("robot.x0=" + number(base.getDouble("robot", "x0") + d.dx));
-    c.set("robot.y0=" + number(base.getDouble("robot", "y0") + d.dy));
+    c.set("robot.x0=" + formatRoundTrip(base.getDouble("robot", "x0") + d.dx));
+    c.set("robot.y0=" + formatRoundTrip(base.getDouble("robot", "y0") + d.dy));
   }
   if (o.heading_offset_deg > 0) {
-    c.set("robot.theta0_deg=" + number(base.getDouble("robot", "theta0_deg") + d.dtheta_deg));
+    c.set("robot.theta0_deg=" +
+          formatRoundTrip(base.getDouble("robot", "theta0_deg") + d.dtheta_deg));
   }
   if (o.random_disturbance_phase) rotateDisturbancePhases(base, d, c);
   if (o.noise) c.set("simulation.seed=" + std::to_string(d.seed));

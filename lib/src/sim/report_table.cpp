@@ -37,6 +37,12 @@ std::string markdownCell(const Metrics& metrics, const ReportColumn& column) {
   return formatMarkdownValue(metrics.get(column.metric), column);
 }
 
+std::string formatRoundTrip(double value) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", value);
+  return buf;
+}
+
 std::string formatCsvNumber(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";

@@ -24,6 +24,9 @@ const std::vector<ReportColumn>& reportColumns();
 std::string formatMarkdownValue(double value, const ReportColumn& column);
 /// The column's cell of `metrics` for Markdown ("n/a" when missing or not finite).
 std::string markdownCell(const Metrics& metrics, const ReportColumn& column);
+/// 17 significant digits ("%.17g"): strtod reads back the same double, so a value stored this
+/// way (a perturbed option, a shard's metric) is bit-identical to the original.
+std::string formatRoundTrip(double value);
 /// 10 significant digits, "nan"/"inf"/"-inf" when not finite.
 std::string formatCsvNumber(double value);
 /// The column's cell of `metrics` for CSV ("n/a" when missing).

@@ -7,18 +7,13 @@
 
 namespace agtrack {
 
-namespace {
-
-// A non-negative decimal integer of at most 9 digits (no sign, blanks or exponent), else -1.
-int plainInteger(const std::string& text) {
-  if (text.empty() || text.size() > 9) return -1;
+int parsePlainIndex(const std::string& text) {
+  if (text.empty() || text.size() > 9 || (text.size() > 1 && text[0] == '0')) return -1;
   if (!std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; })) {
     return -1;
   }
   return std::stoi(text);
 }
-
-}  // namespace
 
 ShardSpec parseShardSpec(const std::string& text, const char* array_task_id) {
   const std::string where = "--shard '" + text + "'";
@@ -28,7 +23,7 @@ ShardSpec parseShardSpec(const std::string& text, const char* array_task_id) {
   }
   const std::string index_text = text.substr(0, slash);
   ShardSpec s;
-  s.count = plainInteger(text.substr(slash + 1));
+  s.count = parsePlainIndex(text.substr(slash + 1));
   if (s.count < 1 || s.count > kMaxShards) {
     throw ConfigError(where + ": the shard count N must be an integer in [1, " +
                       std::to_string(kMaxShards) + "]");
@@ -39,7 +34,7 @@ ShardSpec parseShardSpec(const std::string& text, const char* array_task_id) {
                         "Slurm job array; outside one give the index, e.g. --shard 0/" +
                         std::to_string(s.count) + ")");
     }
-    s.index = plainInteger(array_task_id);
+    s.index = parsePlainIndex(array_task_id);
     if (s.index < 0 || s.index >= s.count) {
       throw ConfigError(where + ": SLURM_ARRAY_TASK_ID = '" + array_task_id +
                         "' is not a shard index in [0, " + std::to_string(s.count - 1) +
@@ -47,7 +42,7 @@ ShardSpec parseShardSpec(const std::string& text, const char* array_task_id) {
     }
     return s;
   }
-  s.index = plainInteger(index_text);
+  s.index = parsePlainIndex(index_text);
   if (s.index < 0 || s.index >= s.count) {
     throw ConfigError(where + ": the shard index I must be an integer in [0, " +
                       std::to_string(s.count - 1) + "] (shards are numbered from 0)");

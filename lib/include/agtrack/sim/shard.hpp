@@ -16,10 +16,10 @@ struct ShardSpec {
   int count = 1;
 };
 
-/// "I/N" (plain decimal digits), or "auto/N" with I taken from `array_task_id`, the value of
-/// SLURM_ARRAY_TASK_ID (nullptr when the variable is unset). Throws ConfigError naming the text
-/// and the rule it broke: not of the form I/N, N outside [1, kMaxShards], I outside [0, N), or
-/// "auto" without a task id.
+/// "I/N" (decimal digits without sign or leading zeros), or "auto/N" with I taken from
+/// `array_task_id`, the value of SLURM_ARRAY_TASK_ID (nullptr when the variable is unset). Throws
+/// ConfigError naming the text and the rule it broke: not of the form I/N, N outside [1,
+/// kMaxShards], I outside [0, N), or "auto" without a task id.
 ShardSpec parseShardSpec(const std::string& text, const char* array_task_id);
 
 /// The runs (0-based, increasing) of shard `s` among `runs` runs: run r belongs to shard r mod N.
@@ -30,5 +30,9 @@ std::vector<int> shardRuns(int runs, const ShardSpec& s);
 
 /// "I/N".
 std::string describeShard(const ShardSpec& s);
+
+/// An index as --shard and the shard files write it: decimal digits without sign, blanks or
+/// leading zeros, at most 9 of them. -1 for anything else.
+int parsePlainIndex(const std::string& text);
 
 }  // namespace agtrack
