@@ -1,3 +1,4 @@
 add_executable(agtrack_app main.cpp)
 set_target_properties(agtrack_app PROPERTIES OUTPUT_NAME agtrack)
 target_link_libraries(agtrack_app PRIVATE agtrack agtrack_warnings)
+install(TARGETS agtrack_app RUNTIME DESTINATION bin)  # the agtrack that cluster jobs call

@@ -27,6 +27,16 @@ if(AGTRACK_BUILD_TESTS)
   agtrack_test_target(agtrack_scenario_tests ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*_test.cpp)
 endif()
 
+# A private single-node Slurm cluster runs a Monte Carlo study as a job array plus the merge job,
+# with the scripts of doc/cluster.md (needs root and slurm-wlm + munge from .ci/install-deps).
+if(AGTRACK_BUILD_TESTS)
+  add_test(NAME Slurm.ShardedMonteCarloOnAJobArrayMergesToTheUnshardedTables
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array_test.sh
+                   $<TARGET_FILE:agtrack_app> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Slurm.ShardedMonteCarloOnAJobArrayMergesToTheUnshardedTables
+                       PROPERTIES TIMEOUT 120)
+endif()
+
 if(AGTRACK_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB_RECURSE bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*_bench.cpp)
