@@ -48,6 +48,23 @@ struct Parameters {
   }
 };
 
+// Reads the "name value" lines up to the base config line.
+Parameters readParameters(std::istream& in, const std::string& where) {
+  Parameters p;
+  p.where = where;
+  std::string line;
+  for (int number = 3; std::getline(in, line); ++number) {
+    if (line == kBaseConfigLine) return p;
+    const std::size_t space = line.find(' ');
+    if (space == std::string::npos) {
+      throw DataError(where + ":" + std::to_string(number) + ": expected 'name value', got '" +
+                      line + "'");
+    }
+    p.lines.emplace(line.substr(0, space), std::make_pair(line.substr(space + 1), number));
+  }
+  throw DataError(where + ": no '" + kBaseConfigLine + "' line");
+}
+
 Experiment fromParameters(ExperimentKind kind, const Parameters& p) {
   Experiment e;
   e.kind = kind;
@@ -173,30 +190,14 @@ Experiment parseExperimentDefinition(const std::string& text, const std::string&
     throw DataError(where + ":2: '" + line + "', but this is agtrack " + AGTRACK_VERSION +
                     ": shards must be written and merged by one agtrack version");
   }
-  Parameters p;
-  p.where = where;
-  int number = 2;
-  while (std::getline(in, line) && line != kBaseConfigLine) {
-    ++number;
-    const std::size_t space = line.find(' ');
-    if (space == std::string::npos)
-      throw DataError(where + ":" + std::to_string(number) + ": expected 'name value', got '" +
-                      line + "'");
-    p.lines.emplace(line.substr(0, space), std::make_pair(line.substr(space + 1), number));
-  }
-  if (line != kBaseConfigLine) throw DataError(where + ": no '" + kBaseConfigLine + "' line");
-  const std::string command = p.one("command").first;
-  Experiment e = fromParameters(kindNamed(command, where), p);
-  if (e.kind == ExperimentKind::kMonteCarlo) {
-    try {
-      e.monte_carlo.validate();
-    } catch (const ConfigError& ex) {
-      throw DataError(where + ": " + ex.what());
-    }
-  }
-  const std::size_t base_start = text.find(std::string("\n") + kBaseConfigLine + "\n");
-  e.base_ini = text.substr(base_start + std::string(kBaseConfigLine).size() + 2);
+  const Parameters p = readParameters(in, where);
+  Experiment e = fromParameters(kindNamed(p.one("command").first, where), p);
+  const std::string separator = std::string("\n") + kBaseConfigLine + "\n";
+  const std::size_t base_start = text.find(separator);
+  if (base_start == std::string::npos) throw DataError(where + ": the base config is missing");
+  e.base_ini = text.substr(base_start + separator.size());
   try {
+    if (e.kind == ExperimentKind::kMonteCarlo) e.monte_carlo.validate();
     if (experimentDefinition(e) != text) {
       throw DataError("not in the form agtrack writes (an unknown, repeated or edited line)");
     }

@@ -211,10 +211,36 @@ const Marker* referenceMarker(const std::map<int, FoundShard>& found) {
   return best;
 }
 
-std::string indexList(const std::vector<int>& indices) {
+// "0-3,7,9-10": the form of sbatch --array.
+std::string indexRanges(const std::vector<int>& indices) {
   std::string out;
-  for (int i : indices) out += (out.empty() ? "" : ",") + std::to_string(i);
+  for (std::size_t k = 0; k < indices.size();) {
+    std::size_t end = k;
+    while (end + 1 < indices.size() && indices[end + 1] == indices[end] + 1) ++end;
+    out += (out.empty() ? "" : ",") + std::to_string(indices[k]);
+    if (end > k) out += "-" + std::to_string(indices[end]);
+    k = end + 1;
+  }
   return out;
+}
+
+// One message for every problem (the first kMaxListed of them), and the shards to rerun.
+[[noreturn]] void throwMergeError(const std::string& out_dir, const fs::path& root, int count,
+                                  const std::vector<std::string>& problems,
+                                  const std::vector<int>& rerun) {
+  constexpr std::size_t kMaxListed = 20;
+  std::string msg =
+      out_dir + ": cannot merge the " + std::to_string(count) + " shards in " + root.string() + ":";
+  for (std::size_t k = 0; k < problems.size() && k < kMaxListed; ++k) msg += "\n  " + problems[k];
+  if (problems.size() > kMaxListed) {
+    msg += "\n  ... and " + std::to_string(problems.size() - kMaxListed) + " more";
+  }
+  if (!rerun.empty()) {
+    msg += "\nrerun shard(s) " + indexRanges(rerun) + " with the same command and --shard I/" +
+           std::to_string(count) + " (on Slurm: sbatch --array=" + indexRanges(rerun) +
+           " ...), then merge again";
+  }
+  throw DataError(msg);
 }
 
 }  // namespace
@@ -287,16 +313,8 @@ ShardSet readShards(const std::string& out_dir) {
                          " shards (left from another split? remove it)");
     }
   }
-  if (problems.empty()) return set;
-  std::string msg = out_dir + ": cannot merge the " + std::to_string(set.shard_count) +
-                    " shards in " + root.string() + ":";
-  for (const auto& p : problems) msg += "\n  " + p;
-  if (!rerun.empty()) {
-    msg += "\nrerun shard(s) " + indexList(rerun) + " with the same command and --shard I/" +
-           std::to_string(set.shard_count) + " (on Slurm: sbatch --array=" + indexList(rerun) +
-           " ...), then merge again";
-  }
-  throw DataError(msg);
+  if (!problems.empty()) throwMergeError(out_dir, root, set.shard_count, problems, rerun);
+  return set;
 }
 
 }  // namespace agtrack

@@ -125,7 +125,7 @@ TEST(ShardCli, AMissingOrHalfWrittenShardFailsTheMergeByNameUntilItIsRerun) {
   }
   fs::remove(dir / "shards" / "1" / "complete");  // shard 1 died before its marker
   EXPECT_EQ(run({"merge", dir.string()}, &text), kExitUsage);
-  for (const char* frag : {"shard 1/4", "incomplete", "shard 2/4", "missing", "--array=1,2"}) {
+  for (const char* frag : {"shard 1/4", "incomplete", "shard 2/4", "missing", "--array=1-2"}) {
     EXPECT_NE(text.find(frag), std::string::npos) << "'" << text << "' lacks '" << frag << "'";
   }
   EXPECT_EQ(text.find("shard 0/4"), std::string::npos) << text;

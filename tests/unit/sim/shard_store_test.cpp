@@ -92,7 +92,7 @@ TEST(ShardStore, MissingIncompleteAndDamagedShardsAreAllNamedAndRerunFixesThem) 
       [&] { readShards(out.string()); },
       {"cannot merge the 4 shards", "shard 1/4 (", "shards/1): missing", "shard 2/4 (",
        "incomplete: no 'complete' marker", "shard 3/4 (", "damaged: metrics.txt",
-       "rerun shard(s) 1,2,3", "--shard I/4", "--array=1,2,3"});
+       "rerun shard(s) 1-3", "--shard I/4", "--array=1-3"});
   const std::string msg = test::errorMessage<DataError>([&] { readShards(out.string()); });
   EXPECT_EQ(msg.find("shard 0/4"), std::string::npos) << msg;
   for (int i : {1, 2, 3}) writeShard(out, i, 4);
@@ -114,6 +114,17 @@ TEST(ShardStore, AShardOfAnotherExperimentOrSplitIsNamed) {
                              {"shards/4: not one of the 4 shards"});
   fs::remove_all(out / "shards" / "4");
   EXPECT_NO_THROW(readShards(out.string()));
+}
+
+TEST(ShardStore, ManyMissingShardsAreListedUpToTwentyWithTheArrayToRerun) {
+  const fs::path out = freshDir("many");
+  writeShard(out, 0, 30);
+  writeShard(out, 5, 30);
+  const std::string msg = test::errorMessage<DataError>([&] { readShards(out.string()); });
+  EXPECT_NE(msg.find("shard 21/30 ("), std::string::npos) << msg;  // the 20th problem
+  EXPECT_EQ(msg.find("shard 22/30 ("), std::string::npos) << msg;
+  EXPECT_NE(msg.find("... and 8 more"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--array=1-4,6-29 "), std::string::npos) << msg;
 }
 
 TEST(ShardStore, ARestartedShardIsIncompleteUntilItFinishes) {
