@@ -1,6 +1,7 @@
 // --shard I/N and agtrack merge through the CLI: the merged report equals the unsharded one byte
 // for byte (output.record_timing=false), and unfinished shards stop the merge by name.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -35,12 +36,6 @@ Args with(Args head, const fs::path& out, const Args& tail = {}) {
   return head;
 }
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("agtrack_shard_cli_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
 // Every file under dir but the shards, by relative path.
 std::map<std::string, std::string> report(const fs::path& dir) {
   std::map<std::string, std::string> files;
@@ -69,40 +64,55 @@ void expectSameReport(const fs::path& want, const fs::path& got) {
   for (const auto& [name, text] : a) EXPECT_TRUE(text == b.at(name)) << got / name << " differs";
 }
 
-// Runs `command` unsharded and as N = 1, 3 and 4 shards plus merge; every report is identical.
-void expectShardedEqualsUnsharded(const std::string& name, const Args& command,
-                                  const std::string& table) {
-  const fs::path single = freshDir(name + "_single");
-  std::string text;
-  ASSERT_EQ(run(with(command, single), &text), kExitOk) << text;
-  ASSERT_TRUE(fs::exists(single / table));
-  for (int n : {1, 3, 4}) {
-    const fs::path dir = freshDir(name + "_" + std::to_string(n));
-    for (int i = n - 1; i >= 0; --i) {  // any order: a shard's runs do not depend on the others
-      const std::string shard = std::to_string(i) + "/" + std::to_string(n);
-      ASSERT_EQ(run(with(command, dir, {"--shard", shard}), &text), kExitOk) << text;
-      EXPECT_NE(text.find("shard " + shard), std::string::npos) << text;
-      EXPECT_FALSE(fs::exists(dir / table)) << "a shard writes no report";
-    }
-    ASSERT_EQ(run({"merge", dir.string()}, &text), kExitOk) << text;
-    EXPECT_NE(text.find("merged " + std::to_string(n) + " shards"), std::string::npos) << text;
-    expectSameReport(single, dir);
-  }
-}
-
 const Args kSweep = {"sweep", "--set-grid", "mpc.horizon=5,8,12", "--set-grid",
                      "observer.enabled=true,false"};
 const Args kMonteCarlo = {"montecarlo", "--runs", "5", "--random-phase", "--noise"};
 
-TEST(ShardCli, MergedSweepEqualsTheUnshardedSweepForOneThreeAndFourShards) {
+// Folders of this test process alone (ctest runs tests in parallel, other checkouts may too),
+// removed when the test ends.
+class ShardCli : public ::testing::Test {
+ protected:
+  void TearDown() override { fs::remove_all(root_); }
+  fs::path freshDir(const std::string& name) const {
+    fs::remove_all(root_ / name);
+    return root_ / name;
+  }
+
+  // Runs `command` unsharded and as N = 1, 3 and 4 shards plus merge; every report is identical.
+  void expectShardedEqualsUnsharded(const std::string& name, const Args& command,
+                                    const std::string& table) const {
+    const fs::path single = freshDir(name + "_single");
+    std::string text;
+    ASSERT_EQ(run(with(command, single), &text), kExitOk) << text;
+    ASSERT_TRUE(fs::exists(single / table));
+    for (int n : {1, 3, 4}) {
+      const fs::path dir = freshDir(name + "_" + std::to_string(n));
+      for (int i = n - 1; i >= 0; --i) {  // any order: a shard's runs do not depend on the others
+        const std::string shard = std::to_string(i) + "/" + std::to_string(n);
+        ASSERT_EQ(run(with(command, dir, {"--shard", shard}), &text), kExitOk) << text;
+        EXPECT_NE(text.find("shard " + shard), std::string::npos) << text;
+        EXPECT_FALSE(fs::exists(dir / table)) << "a shard writes no report";
+      }
+      ASSERT_EQ(run({"merge", dir.string()}, &text), kExitOk) << text;
+      EXPECT_NE(text.find("merged " + std::to_string(n) + " shards"), std::string::npos) << text;
+      expectSameReport(single, dir);
+    }
+  }
+
+ private:
+  const fs::path root_ =
+      fs::temp_directory_path() / ("agtrack_shard_cli_" + std::to_string(getpid()));
+};
+
+TEST_F(ShardCli, MergedSweepEqualsTheUnshardedSweepForOneThreeAndFourShards) {
   expectShardedEqualsUnsharded("sweep", kSweep, "sweep.md");
 }
 
-TEST(ShardCli, MergedMonteCarloEqualsTheUnshardedRunForOneThreeAndFourShards) {
+TEST_F(ShardCli, MergedMonteCarloEqualsTheUnshardedRunForOneThreeAndFourShards) {
   expectShardedEqualsUnsharded("mc", kMonteCarlo, "montecarlo.md");
 }
 
-TEST(ShardCli, MergedCompareEqualsTheUnshardedCompareWithRunFoldersAndPlots) {
+TEST_F(ShardCli, MergedCompareEqualsTheUnshardedCompareWithRunFoldersAndPlots) {
   const Args compare = {"compare", "--variants", "mpc_do,kanayama,mpc"};
   const fs::path single = freshDir("compare_single"), dir = freshDir("compare_2");
   std::string text;
@@ -116,7 +126,7 @@ TEST(ShardCli, MergedCompareEqualsTheUnshardedCompareWithRunFoldersAndPlots) {
   EXPECT_TRUE(fs::exists(dir / "plots" / "top_view.png"));
 }
 
-TEST(ShardCli, AMissingOrHalfWrittenShardFailsTheMergeByNameUntilItIsRerun) {
+TEST_F(ShardCli, AMissingOrHalfWrittenShardFailsTheMergeByNameUntilItIsRerun) {
   const fs::path single = freshDir("rerun_single"), dir = freshDir("rerun_4");
   std::string text;
   ASSERT_EQ(run(with(kMonteCarlo, single), &text), kExitOk) << text;
@@ -147,7 +157,7 @@ TEST(ShardCli, AMissingOrHalfWrittenShardFailsTheMergeByNameUntilItIsRerun) {
   expectSameReport(single, dir);
 }
 
-TEST(ShardCli, ShardsOfAnotherExperimentAreRefused) {
+TEST_F(ShardCli, ShardsOfAnotherExperimentAreRefused) {
   const fs::path dir = freshDir("mixed");
   std::string text;
   ASSERT_EQ(run(with(kMonteCarlo, dir, {"--shard", "0/2"}), &text), kExitOk) << text;
@@ -157,7 +167,7 @@ TEST(ShardCli, ShardsOfAnotherExperimentAreRefused) {
   EXPECT_NE(text.find("from another experiment"), std::string::npos) << text;
 }
 
-TEST(ShardCli, AutoTakesTheShardIndexFromTheSlurmArrayTask) {
+TEST_F(ShardCli, AutoTakesTheShardIndexFromTheSlurmArrayTask) {
   const fs::path dir = freshDir("auto");
   std::string text;
   ASSERT_EQ(setenv("SLURM_ARRAY_TASK_ID", "1", 1), 0);
@@ -172,7 +182,7 @@ TEST(ShardCli, AutoTakesTheShardIndexFromTheSlurmArrayTask) {
   EXPECT_NE(text.find("SLURM_ARRAY_TASK_ID is not set"), std::string::npos) << text;
 }
 
-TEST(ShardCli, BadShardSpecsAndMergeArgumentsAreUsageErrors) {
+TEST_F(ShardCli, BadShardSpecsAndMergeArgumentsAreUsageErrors) {
   const fs::path dir = freshDir("usage");
   std::string text;
   EXPECT_EQ(run(with(kMonteCarlo, dir, {"--shard", "4/4"}), &text), kExitUsage);

@@ -1,6 +1,7 @@
 #include "agtrack/sim/shard_store.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -18,12 +19,6 @@ namespace {
 using test::expectThrowWith;
 
 constexpr int kRuns = 7;
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("agtrack_shard_store_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
 
 // Values that a printf with fewer digits, or a parser, would get wrong.
 Metrics metricsOfRun(int r) {
@@ -54,7 +49,22 @@ void writeAll(const fs::path& out, int count) {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-TEST(ShardStore, MetricsReadBackBitForBitForAnyShardCount) {
+// Folders of this test process alone (ctest runs tests in parallel, other checkouts may too),
+// removed when the test ends.
+class ShardStore : public ::testing::Test {
+ protected:
+  void TearDown() override { fs::remove_all(root_); }
+  fs::path freshDir(const std::string& name) const {
+    fs::remove_all(root_ / name);
+    return root_ / name;
+  }
+
+ private:
+  const fs::path root_ =
+      fs::temp_directory_path() / ("agtrack_shard_store_" + std::to_string(getpid()));
+};
+
+TEST_F(ShardStore, MetricsReadBackBitForBitForAnyShardCount) {
   for (int count : {1, 3, 4, 9}) {
     const fs::path out = freshDir("roundtrip" + std::to_string(count));
     writeAll(out, count);
@@ -79,7 +89,7 @@ TEST(ShardStore, MetricsReadBackBitForBitForAnyShardCount) {
   }
 }
 
-TEST(ShardStore, MissingIncompleteAndDamagedShardsAreAllNamedAndRerunFixesThem) {
+TEST_F(ShardStore, MissingIncompleteAndDamagedShardsAreAllNamedAndRerunFixesThem) {
   const fs::path out = freshDir("broken");
   writeAll(out, 4);
   fs::remove_all(out / "shards" / "1");
@@ -99,7 +109,7 @@ TEST(ShardStore, MissingIncompleteAndDamagedShardsAreAllNamedAndRerunFixesThem) 
   EXPECT_EQ(readShards(out.string()).metrics.size(), static_cast<std::size_t>(kRuns));
 }
 
-TEST(ShardStore, AShardOfAnotherExperimentOrSplitIsNamed) {
+TEST_F(ShardStore, AShardOfAnotherExperimentOrSplitIsNamed) {
   const fs::path out = freshDir("foreign");
   writeAll(out, 4);
   writeShard(out, 2, 4, "another experiment\n");
@@ -116,7 +126,7 @@ TEST(ShardStore, AShardOfAnotherExperimentOrSplitIsNamed) {
   EXPECT_NO_THROW(readShards(out.string()));
 }
 
-TEST(ShardStore, ManyMissingShardsAreListedUpToTwentyWithTheArrayToRerun) {
+TEST_F(ShardStore, ManyMissingShardsAreListedUpToTwentyWithTheArrayToRerun) {
   const fs::path out = freshDir("many");
   writeShard(out, 0, 30);
   writeShard(out, 5, 30);
@@ -127,7 +137,7 @@ TEST(ShardStore, ManyMissingShardsAreListedUpToTwentyWithTheArrayToRerun) {
   EXPECT_NE(msg.find("--array=1-4,6-29 "), std::string::npos) << msg;
 }
 
-TEST(ShardStore, ARestartedShardIsIncompleteUntilItFinishes) {
+TEST_F(ShardStore, ARestartedShardIsIncompleteUntilItFinishes) {
   const fs::path out = freshDir("restart");
   writeAll(out, 2);
   beginShard(out.string(), {1, 2}, "def\n");  // interrupted before finishShard
@@ -135,7 +145,7 @@ TEST(ShardStore, ARestartedShardIsIncompleteUntilItFinishes) {
   EXPECT_FALSE(fs::exists(out / "shards" / "1" / "metrics.txt"));
 }
 
-TEST(ShardStore, EditedFilesAndOversizedMarkersAreRejected) {
+TEST_F(ShardStore, EditedFilesAndOversizedMarkersAreRejected) {
   const fs::path out = freshDir("edited");
   writeAll(out, 2);
   {
@@ -159,7 +169,7 @@ TEST(ShardStore, EditedFilesAndOversizedMarkersAreRejected) {
                              {"complete: 5000 bytes, more than the 4096"});
 }
 
-TEST(ShardStore, NothingToMergeIsAnErrorNamingTheFolder) {
+TEST_F(ShardStore, NothingToMergeIsAnErrorNamingTheFolder) {
   const fs::path out = freshDir("empty");
   expectThrowWith<DataError>([&] { readShards(out.string()); }, {"nothing to merge", "shards"});
   beginShard(out.string(), {0, 2}, "def\n");
@@ -167,7 +177,7 @@ TEST(ShardStore, NothingToMergeIsAnErrorNamingTheFolder) {
                              {"no complete shard", "1 shard folders"});
 }
 
-TEST(ShardStore, FinishShardRejectsRunsOfAnotherShard) {
+TEST_F(ShardStore, FinishShardRejectsRunsOfAnotherShard) {
   const fs::path out = freshDir("wrongruns");
   beginShard(out.string(), {1, 2}, "def\n");
   EXPECT_THROW(finishShard(out.string(), {1, 2}, "def\n", 4, {0, 2}, {Metrics(), Metrics()}),
