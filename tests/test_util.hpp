@@ -2,7 +2,9 @@
 // Helpers shared by the test files.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <initializer_list>
 #include <string>
 
@@ -32,5 +34,25 @@ void expectThrowWith(F&& f, std::initializer_list<const char*> fragments) {
     }
   }
 }
+
+/// Folders of this test process alone (ctest runs tests as parallel processes, and other
+/// checkouts on the machine may run the same tests), all removed with the object.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& prefix)
+      : root_(std::filesystem::temp_directory_path() / (prefix + std::to_string(getpid()))) {}
+  ~ScratchDir() { std::filesystem::remove_all(root_); }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+
+  /// root/name, emptied (not created).
+  std::filesystem::path fresh(const std::string& name) const {
+    std::filesystem::remove_all(root_ / name);
+    return root_ / name;
+  }
+
+ private:
+  std::filesystem::path root_;
+};
 
 }  // namespace agtrack::test

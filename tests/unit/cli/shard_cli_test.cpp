@@ -1,7 +1,6 @@
 // --shard I/N and agtrack merge through the CLI: the merged report equals the unsharded one byte
 // for byte (output.record_timing=false), and unfinished shards stop the merge by name.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "agtrack/cli/app.hpp"
+#include "test_util.hpp"
 
 namespace agtrack {
 namespace fs = std::filesystem;
@@ -68,15 +68,9 @@ const Args kSweep = {"sweep", "--set-grid", "mpc.horizon=5,8,12", "--set-grid",
                      "observer.enabled=true,false"};
 const Args kMonteCarlo = {"montecarlo", "--runs", "5", "--random-phase", "--noise"};
 
-// Folders of this test process alone (ctest runs tests in parallel, other checkouts may too),
-// removed when the test ends.
 class ShardCli : public ::testing::Test {
  protected:
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path freshDir(const std::string& name) const {
-    fs::remove_all(root_ / name);
-    return root_ / name;
-  }
+  fs::path freshDir(const std::string& name) const { return scratch_.fresh(name); }
 
   // Runs `command` unsharded and as N = 1, 3 and 4 shards plus merge; every report is identical.
   void expectShardedEqualsUnsharded(const std::string& name, const Args& command,
@@ -100,8 +94,7 @@ class ShardCli : public ::testing::Test {
   }
 
  private:
-  const fs::path root_ =
-      fs::temp_directory_path() / ("agtrack_shard_cli_" + std::to_string(getpid()));
+  test::ScratchDir scratch_{"agtrack_shard_cli_"};
 };
 
 TEST_F(ShardCli, MergedSweepEqualsTheUnshardedSweepForOneThreeAndFourShards) {

@@ -1,7 +1,6 @@
 #include "agtrack/sim/shard_store.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -49,19 +48,12 @@ void writeAll(const fs::path& out, int count) {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// Folders of this test process alone (ctest runs tests in parallel, other checkouts may too),
-// removed when the test ends.
 class ShardStore : public ::testing::Test {
  protected:
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path freshDir(const std::string& name) const {
-    fs::remove_all(root_ / name);
-    return root_ / name;
-  }
+  fs::path freshDir(const std::string& name) const { return scratch_.fresh(name); }
 
  private:
-  const fs::path root_ =
-      fs::temp_directory_path() / ("agtrack_shard_store_" + std::to_string(getpid()));
+  test::ScratchDir scratch_{"agtrack_shard_store_"};
 };
 
 TEST_F(ShardStore, MetricsReadBackBitForBitForAnyShardCount) {
