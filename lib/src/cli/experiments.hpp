@@ -11,5 +11,7 @@ int compareCommand(const std::vector<std::string>& args, std::ostream& out, std:
 int sweepCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int monteCarloCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int robustnessCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// agtrack merge OUT: the report of the shards in OUT/shards, as the unsharded command writes it.
+int mergeCommand(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace agtrack::cli

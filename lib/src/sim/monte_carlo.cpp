@@ -2,11 +2,11 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <random>
 
 #include "agtrack/model/types.hpp"
+#include "agtrack/sim/batch.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
@@ -15,13 +15,6 @@ namespace {
 
 constexpr int kMaxBlocks = 12;        // disturbance.zeta0_1 .. zeta0_12
 constexpr int kMaxSeed = 2147483647;  // simulation.seed range
-
-// Round-trip exact, so a zero offset leaves the value bit-identical.
-std::string number(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
 
 struct RunDraws {
   double dx, dy, dtheta_deg;
@@ -49,6 +42,7 @@ RunDraws drawRun(const MonteCarloOptions& o, int i) {
   return d;
 }
 
+// Perturbed values are written round-trip exact, so a zero offset leaves a value bit-identical.
 void rotateDisturbancePhases(const Config& base, const RunDraws& d, Config& c) {
   for (int b = 1; b <= kMaxBlocks; ++b) {
     const std::string n = std::to_string(b);
@@ -61,8 +55,8 @@ void rotateDisturbancePhases(const Config& base, const RunDraws& d, Config& c) {
       continue;
     }
     const double ca = std::cos(d.phase[b - 1]), sa = std::sin(d.phase[b - 1]);
-    c.set("disturbance.zeta0_" + n + "=[" + number(ca * z(0) - sa * z(1)) + " " +
-          number(sa * z(0) + ca * z(1)) + "]");
+    c.set("disturbance.zeta0_" + n + "=[" + formatRoundTrip(ca * z(0) - sa * z(1)) + " " +
+          formatRoundTrip(sa * z(0) + ca * z(1)) + "]");
   }
 }
 
@@ -77,13 +71,16 @@ std::string stat(double v, const ReportColumn* column) {
 }  // namespace
 
 void MonteCarloOptions::validate() const {
-  if (runs < 1) throw ConfigError("Monte Carlo runs = " + std::to_string(runs) + ": must be >= 1");
+  if (runs < 1 || runs > kMaxBatchRuns) {
+    throw ConfigError("Monte Carlo runs = " + std::to_string(runs) + ": must be in [1, " +
+                      std::to_string(kMaxBatchRuns) + "]");
+  }
   if (!(std::isfinite(pose_offset_m) && pose_offset_m >= 0)) {
-    throw ConfigError("Monte Carlo pose_offset_m = " + number(pose_offset_m) +
+    throw ConfigError("Monte Carlo pose_offset_m = " + formatRoundTrip(pose_offset_m) +
                       ": must be a finite number >= 0");
   }
   if (!(std::isfinite(heading_offset_deg) && heading_offset_deg >= 0)) {
-    throw ConfigError("Monte Carlo heading_offset_deg = " + number(heading_offset_deg) +
+    throw ConfigError("Monte Carlo heading_offset_deg = " + formatRoundTrip(heading_offset_deg) +
                       ": must be a finite number >= 0");
   }
 }
@@ -97,11 +94,12 @@ Config monteCarloConfig(const Config& base, const MonteCarloOptions& o, int run)
   const RunDraws d = drawRun(o, run);
   Config c = base;
   if (o.pose_offset_m > 0) {
-    c.set("robot.x0=" + number(base.getDouble("robot", "x0") + d.dx));
-    c.set("robot.y0=" + number(base.getDouble("robot", "y0") + d.dy));
+    c.set("robot.x0=" + formatRoundTrip(base.getDouble("robot", "x0") + d.dx));
+    c.set("robot.y0=" + formatRoundTrip(base.getDouble("robot", "y0") + d.dy));
   }
   if (o.heading_offset_deg > 0) {
-    c.set("robot.theta0_deg=" + number(base.getDouble("robot", "theta0_deg") + d.dtheta_deg));
+    c.set("robot.theta0_deg=" +
+          formatRoundTrip(base.getDouble("robot", "theta0_deg") + d.dtheta_deg));
   }
   if (o.random_disturbance_phase) rotateDisturbancePhases(base, d, c);
   if (o.noise) c.set("simulation.seed=" + std::to_string(d.seed));
@@ -123,16 +121,16 @@ std::vector<std::string> monteCarloMetricNames() {
   return names;
 }
 
-MonteCarloSummary summarize(const std::vector<RunOutcome>& outcomes) {
+MonteCarloSummary summarize(const std::vector<Metrics>& runs) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
   MonteCarloSummary s;
-  s.runs = static_cast<int>(outcomes.size());
+  s.runs = static_cast<int>(runs.size());
   for (const auto& name : monteCarloMetricNames()) {
     MetricStatistics m;
     m.name = name;
     double sum = 0.0, worst = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      const double v = metricOrNan(outcomes[i].metrics, name);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const double v = metricOrNan(runs[i], name);
       if (!std::isfinite(v)) continue;
       ++m.count;
       sum += v;
@@ -143,8 +141,8 @@ MonteCarloSummary summarize(const std::vector<RunOutcome>& outcomes) {
     }
     m.mean = m.count > 0 ? sum / m.count : kNan;
     double ss = 0.0;  // two-pass: no cancellation for small spreads around large means
-    for (const auto& o : outcomes) {
-      const double v = metricOrNan(o.metrics, name);
+    for (const auto& run : runs) {
+      const double v = metricOrNan(run, name);
       if (std::isfinite(v)) ss += (v - m.mean) * (v - m.mean);
     }
     m.stddev = m.count > 1 ? std::sqrt(ss / (m.count - 1)) : (m.count == 1 ? 0.0 : kNan);
@@ -180,16 +178,15 @@ std::string monteCarloCsv(const MonteCarloSummary& summary) {
   return csv;
 }
 
-std::string monteCarloRunsCsv(const std::vector<RunOutcome>& outcomes) {
+std::string monteCarloRunsCsv(const std::vector<Metrics>& runs) {
   const std::vector<std::string> names = monteCarloMetricNames();
   std::string csv = "run";
   for (const auto& n : names) csv += "," + n;
   csv += "\n";
-  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+  for (std::size_t i = 0; i < runs.size(); ++i) {
     csv += std::to_string(i + 1);
     for (const auto& n : names) {
-      csv += "," + (outcomes[i].metrics.has(n) ? formatCsvNumber(outcomes[i].metrics.get(n))
-                                               : std::string("n/a"));
+      csv += "," + (runs[i].has(n) ? formatCsvNumber(runs[i].get(n)) : std::string("n/a"));
     }
     csv += "\n";
   }

@@ -161,7 +161,7 @@ std::string joined(const std::vector<std::string>& items, const std::string& non
   return s;
 }
 
-double ssError(const RunOutcome& o) { return metricOrNan(o.metrics, "rms_position_error_m_ss"); }
+double ssError(const Metrics& m) { return metricOrNan(m, "rms_position_error_m_ss"); }
 
 size_t referenceIndex(const RobustnessStudy& s) {
   for (size_t i = 0; i < s.controllers.size(); ++i) {
@@ -170,7 +170,7 @@ size_t referenceIndex(const RobustnessStudy& s) {
   return 0;
 }
 
-void requireOutcomes(const RobustnessStudy& s, const std::vector<RunOutcome>& outcomes) {
+void requireOutcomes(const RobustnessStudy& s, const std::vector<Metrics>& outcomes) {
   if (outcomes.size() != s.cases.size() * s.controllers.size()) {
     throw std::invalid_argument("robustness table: " + std::to_string(outcomes.size()) +
                                 " outcomes for " + std::to_string(s.cases.size()) + " cases x " +
@@ -263,7 +263,7 @@ std::vector<std::string> studyLabels(const RobustnessStudy& study) {
   return labels;
 }
 
-std::string robustnessMarkdown(const RobustnessStudy& s, const std::vector<RunOutcome>& outcomes) {
+std::string robustnessMarkdown(const RobustnessStudy& s, const std::vector<Metrics>& outcomes) {
   requireOutcomes(s, outcomes);
   const size_t nk = s.controllers.size(), ref = referenceIndex(s);
   std::ostringstream o;
@@ -293,7 +293,7 @@ std::string robustnessMarkdown(const RobustnessStudy& s, const std::vector<RunOu
   for (size_t c = 0; c < s.cases.size(); ++c) {
     const double r = ssError(outcomes[c * nk + ref]);
     for (size_t k = 0; k < nk; ++k) {
-      const Metrics& m = outcomes[c * nk + k].metrics;
+      const Metrics& m = outcomes[c * nk + k];
       o << markdownRow(
           {s.cases[c].name, joined(s.cases[c].truth, "nominal"), s.controllers[k].name,
            joined(s.controllers[k].belief, "as the base config"), mm(ssError(outcomes[c * nk + k])),
@@ -306,7 +306,7 @@ std::string robustnessMarkdown(const RobustnessStudy& s, const std::vector<RunOu
   return o.str();
 }
 
-std::string robustnessCsv(const RobustnessStudy& s, const std::vector<RunOutcome>& outcomes) {
+std::string robustnessCsv(const RobustnessStudy& s, const std::vector<Metrics>& outcomes) {
   requireOutcomes(s, outcomes);
   std::string out = "case,truth,controller,belief";
   for (const auto& col : reportColumns()) out += std::string(",") + col.metric;
@@ -318,7 +318,7 @@ std::string robustnessCsv(const RobustnessStudy& s, const std::vector<RunOutcome
              csvField(s.controllers[k].name) + "," +
              csvField(joined(s.controllers[k].belief, "as the base config"));
       for (const auto& col : reportColumns()) {
-        out += "," + csvCell(outcomes[c * nk + k].metrics, col);
+        out += "," + csvCell(outcomes[c * nk + k], col);
       }
       out += "\n";
     }

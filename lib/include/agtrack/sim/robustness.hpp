@@ -61,9 +61,8 @@ std::vector<std::string> studyLabels(const RobustnessStudy& study);
 
 /// The report: a matrix (cases x controllers, steady-state RMS position error and the gain over
 /// the reference controller) and the long table (every row with truth and belief stated).
-std::string robustnessMarkdown(const RobustnessStudy& study,
-                               const std::vector<RunOutcome>& outcomes);
+std::string robustnessMarkdown(const RobustnessStudy& study, const std::vector<Metrics>& outcomes);
 /// One row per run: case, truth, controller, belief, then metrics in SI units.
-std::string robustnessCsv(const RobustnessStudy& study, const std::vector<RunOutcome>& outcomes);
+std::string robustnessCsv(const RobustnessStudy& study, const std::vector<Metrics>& outcomes);
 
 }  // namespace agtrack
