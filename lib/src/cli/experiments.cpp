@@ -202,8 +202,8 @@ int robustnessCommand(const std::vector<std::string>& args, std::ostream& out, s
   const std::string md = robustnessMarkdown(study, outcomes);
   writeFileAtomically((fs::path(dir) / "robustness.csv").string(), robustnessCsv(study, outcomes));
   writeFileAtomically((fs::path(dir) / "robustness.md").string(), md);
-  out << md << "agtrack: " << study.cases.size() << " cases x " << study.controllers.size()
-      << " controllers written to " << dir << "\n";
+  out << md << "agtrack: " << study.cases.size() << " case(s) x " << study.controllers.size()
+      << " controller(s) written to " << dir << "\n";
   return kExitOk;
 }
 

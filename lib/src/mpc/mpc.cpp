@@ -196,6 +196,11 @@ MpcResult ModelPredictiveController::step(const MpcInput& in) {
   } else if (m.has_plan && m.plan_age < m.options.horizon) {
     rung = kRungPreviousPlan;
     m.shiftedPlan(m.candidate);
+    // The old plan met the old bounds; the input bounds move with a planned feed-forward.
+    for (int j = 0; j < m.options.horizon; ++j) {
+      m.candidate.col(j) =
+          m.candidate.col(j).cwiseMax(m.problem.inputLower(j)).cwiseMin(m.problem.inputUpper(j));
+    }
     m.plan = m.candidate;
     ++m.plan_age;
     r.u_m = m.plan.col(0);

@@ -34,10 +34,6 @@ std::vector<HarmonicBlock> ownFrequencyBlocks(const Config& c, double T, const E
 
 std::vector<HarmonicBlock> ownMatrixBlocks(const Config& c, const Eigen::MatrixXd& m) {
   const Eigen::MatrixXd z = c.getMatrix("observer", "z");
-  if (z.rows() % 2 != 0) {
-    throw ConfigError(c.source() + " [observer] z has " + std::to_string(z.rows()) +
-                      " rows: expected the 2x2 blocks stacked (2 rows each)");
-  }
   std::vector<HarmonicBlock> blocks(static_cast<size_t>(z.rows() / 2));
   for (size_t i = 0; i < blocks.size(); ++i) {
     blocks[i].Z = z.block<2, 2>(2 * static_cast<Eigen::Index>(i), 0);
@@ -55,6 +51,10 @@ std::vector<HarmonicBlock> ownBlocks(const Config& c, double T) {
   }
   if (c.isSet("observer", "decay_per_s") && !has_f) {
     throw ConfigError(where + "decay_per_s goes with freq_radps, not with z");
+  }
+  if (has_z && c.getMatrix("observer", "z").rows() % 2 != 0) {
+    throw ConfigError(where + "z has " + std::to_string(c.getMatrix("observer", "z").rows()) +
+                      " rows: expected the 2x2 blocks stacked (2 rows each)");
   }
   const Eigen::Index n = has_f ? c.getVector("observer", "freq_radps").size()
                                : c.getMatrix("observer", "z").rows() / 2;

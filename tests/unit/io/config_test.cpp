@@ -33,7 +33,7 @@ TEST(Config, EmbeddedDefaultLoadsAndMatchesTheShippedFile) {
 }
 
 TEST(Config, EveryShippedConfigLoads) {
-  for (const char* name : {"default.ini", "paper_circle.ini"}) {
+  for (const char* name : {"default.ini", "paper_circle.ini", "robust_circle.ini"}) {
     EXPECT_NO_THROW(Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/" + name)) << name;
   }
 }
@@ -203,6 +203,58 @@ TEST(DisturbanceConfig, ErrorStateChannelWithThePoseInnovationIsRefused) {
   expectConfigError([&] { buildScenario(c); }, {"innovation = pose", "error_state", "polar"});
   c.set("observer.innovation=auto");  // the polar innovation, where the disturbance enters
   EXPECT_NO_THROW(buildScenario(c));
+}
+
+TEST(DisturbanceConfig, PlantOnlyTermsAreCheckedByKey) {
+  expectConfigError([] { withDisturbance("noise_std = [-0.1 0]\n"); },
+                    {"d.ini", "[disturbance] noise_std", "out of range"});
+  expectConfigError([] { withDisturbance("frequency_scale = 0\n"); },
+                    {"[disturbance] frequency_scale", "out of range", "(0, 10]"});
+  expectConfigError([] { withDisturbance("noise_bandwidth_hz = 0\n"); },
+                    {"[disturbance] noise_bandwidth_hz", "out of range"});
+  const Config mismatched = withDisturbance(
+      "z1 = [0.9998 -0.02; 0.02 0.9998]\nm1 = [1 1]\nunmodeled_freq_radps = [3 4]\n"
+      "unmodeled_amplitude = [0.1]\n");
+  expectConfigError(
+      [&] { disturbanceFromConfig(mismatched, 0.02); },
+      {"d.ini", "disturbance.unmodeled_amplitude", "has 1 entries", "unmodeled_freq_radps has 2"});
+}
+
+TEST(ObserverConfig, BandThatExcludesTheNominalIsRefused) {
+  for (const char* band : {"[1.05 1.3]", "[0.7 0.95]"}) {
+    Config c = Config::embeddedDefault();
+    c.set(std::string("observer.frequency_band=") + band);
+    expectConfigError([&] { buildController(c); },
+                      {"observer.frequency_band", "must contain the nominal"});
+  }
+}
+
+TEST(ObserverConfig, OwnModelNeedsExactlyOneBlockDescription) {
+  Config c = Config::embeddedDefault();
+  c.set("observer.model=own");
+  expectConfigError([&] { buildController(c); }, {"[observer]", "exactly one of freq_radps or z"});
+  c.set("observer.freq_radps=[1 2]");
+  c.set("observer.decay_per_s=[0]");
+  expectConfigError([&] { buildController(c); },
+                    {"[observer]", "decay_per_s has 1 entries but freq_radps has 2"});
+  c.set("observer.decay_per_s=[0 0]");
+  c.set("observer.m=[1 0]");
+  expectConfigError([&] { buildController(c); }, {"m has 1 rows but the model has 2 blocks"});
+  c.set("observer.m=[1 0; 0 1]");
+  EXPECT_NO_THROW(buildController(c));
+  c.set("observer.freq_radps=[1 1]");  // two equal frequencies cannot be told apart
+  expectConfigError([&] { buildController(c); }, {"observer model block", "same frequency"});
+}
+
+TEST(ObserverConfig, OwnModelFromStackedTransitions) {
+  Config c = Config::embeddedDefault();
+  c.set("observer.model=own");
+  c.set("observer.z=[0.9998 -0.02; 0.02 0.9998; 0.9992 -0.04; 0.04 0.9992]");
+  c.set("observer.m=[0.2 0.2; 0.8 0.8]");
+  const auto controller = buildController(c);
+  EXPECT_EQ(controller->name(), "mpc-unicycle+do");
+  c.set("observer.z=[0.9998 -0.02; 0.02 0.9998; 0.9992 -0.04]");
+  expectConfigError([&] { buildController(c); }, {"[observer] z has 3 rows"});
 }
 
 }  // namespace

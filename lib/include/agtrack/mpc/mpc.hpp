@@ -17,7 +17,8 @@
 //        | (v_r, w_r), rate limited from u_m(k-1) by the     |
 //        | du bounds, clamped to the input bounds)           |
 //    3   | no accepted solve, a previous plan exists that    | next input of the previous plan
-//        | has served fewer than n consecutive steps         | (the plan is shifted each step)
+//        | has served fewer than n consecutive steps         | (shifted each step, clamped to
+//        |                                                   | the step's input bounds)
 //    4   | no usable plan                                    | safe stop: u_m(k-1) moved towards
 //        |                                                   | 0 by at most the du bounds
 //        |                                                   | (scaled to the control period)

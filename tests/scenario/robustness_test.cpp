@@ -1,0 +1,159 @@
+// The controller in a world it was not told about: the wall between plant truth and controller
+// belief, and the observer-robustness claims of doc/robustness.md on the default scenario.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "agtrack/io/config.hpp"
+#include "agtrack/sim/scenario.hpp"
+
+namespace agtrack {
+namespace {
+
+Config shipped(const char* name) {
+  return Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/" + name);
+}
+
+// Feeds a controller a fixed synthetic sequence (poses on a noisy spiral around a circle target)
+// and returns every command, so two controllers can be compared bit for bit.
+std::vector<Twist2> commandsOf(Controller& controller, int steps) {
+  const CircleReference ref(Pose2::Zero(), 0.08, 0.1);
+  std::vector<Twist2> out;
+  ControlContext ctx;
+  ctx.period = 0.02;
+  ctx.preview_source = &ref;
+  Pose2 pose(0.4, 0.1, 0.0);
+  for (int k = 0; k < steps; ++k) {
+    ctx.k = k;
+    ctx.t = 0.02 * k;
+    ctx.pose = pose;
+    ctx.reference = ref.at(ctx.t);
+    ControlDiagnostics diag;
+    const Twist2 u = controller.compute(ctx, diag);
+    out.push_back(u);
+    // A plant the controller knows nothing about: the command plus a made-up disturbance.
+    const Twist2 applied = u.cwiseMax(-0.7).cwiseMin(0.7);
+    const double d = 0.03 * std::sin(1.3 * ctx.t) + 0.01;
+    pose += 0.02 * Pose2(std::cos(pose(2)) * (applied(0) + d), std::sin(pose(2)) * (applied(0) + d),
+                         applied(1) + d);
+    controller.observe(ctx, applied, pose, ref.at(ctx.t + 0.02));
+    ctx.last_command = applied;
+  }
+  return out;
+}
+
+TEST(ControllerWall, ScrambledPlantTruthLeavesTheControllerUnchanged) {
+  const Config belief = shipped("robust_circle.ini");  // observer.model = own
+  Config scrambled = belief;
+  for (const char* truth :
+       {"disturbance.enabled=false", "disturbance.channel=error_state", "disturbance.b_u=[3 -2]",
+        "disturbance.frequency_scale=0.5", "disturbance.bias=[1 -1]", "disturbance.z1=[0 -1; 1 0]",
+        "disturbance.noise_std=[0.3 0.3]", "disturbance.unmodeled_freq_radps=[5]",
+        "disturbance.unmodeled_amplitude=[0.4]", "disturbance.allow_unstable=true",
+        "disturbance.pose_noise_xy_m=0.1", "robot.lag_tau_s=0.3", "robot.delay_s=0.2",
+        "robot.odometry_noise=true", "robot.noise_xy_std_m_per_sqrt_s=1"}) {
+    scrambled.set(truth);
+  }
+  auto a = buildController(belief);
+  auto b = buildController(scrambled);
+  const auto ua = commandsOf(*a, 300), ub = commandsOf(*b, 300);
+  for (size_t k = 0; k < ua.size(); ++k) ASSERT_TRUE(ua[k] == ub[k]) << "step " << k;
+
+  // The comparison can fail: a different belief gives different commands.
+  Config other = belief;
+  other.set("observer.freq_radps=[1 2.5]");
+  auto c = buildController(other);
+  const auto uc = commandsOf(*c, 300);
+  EXPECT_FALSE(ua.back() == uc.back());
+}
+
+double ssError(const Config& c) { return runScenario(c).metrics.get("rms_position_error_m_ss"); }
+
+Config withTruth(std::initializer_list<const char*> truth) {
+  Config c = Config::embeddedDefault();  // observer.model = disturbance: the paper's six blocks
+  for (const char* t : truth) c.set(t);
+  return c;
+}
+
+Config mpcAlone(Config c) {
+  c.set("observer.enabled=false");
+  return c;
+}
+
+TEST(ObserverRobustness, FrequencyErrorIsEstimatedAndRejected) {
+  const Config c = withTruth({"disturbance.frequency_scale=1.05"});
+  const RunOutcome run = runScenario(c);
+  const double with = run.metrics.get("rms_position_error_m_ss"), without = ssError(mpcAlone(c));
+  const double scale = run.metrics.get("frequency_scale_hat_final");
+  std::printf("frequency +5 %%: MPC+DO %.4f mm, MPC %.3f mm (%.0fx), scale estimate %.5f\n",
+              with * 1e3, without * 1e3, without / with, scale);
+  // Measured: 0.0053 mm, 511x, scale 1.0501.
+  EXPECT_LT(with, 2e-5);
+  EXPECT_GE(without / with, 50.0);
+  EXPECT_NEAR(scale / 1.05, 1.0, 1e-3);
+  EXPECT_NEAR(run.metrics.get("omega_hat_2_final_radps") / (1.05 * 2.00053), 1.0, 1e-3);
+}
+
+TEST(ObserverRobustness, BiasAndStepAreRejected) {
+  const Config bias = withTruth({"disturbance.bias=[0.02 0.02]"});
+  const Config step = withTruth({"disturbance.step=[0.02 0.02]", "disturbance.step_time_s=40"});
+  const double eb = ssError(bias), es = ssError(step);
+  const double mb = ssError(mpcAlone(bias)), ms = ssError(mpcAlone(step));
+  std::printf("bias: %.4f mm (%.0fx); step at 40 s: %.4f mm (%.0fx)\n", eb * 1e3, mb / eb, es * 1e3,
+              ms / es);
+  // Measured: 0.0038 mm (829x) and 0.0297 mm (100x).
+  EXPECT_LT(eb, 1.5e-5);
+  EXPECT_LT(es, 1e-4);
+  EXPECT_GE(mb / eb, 50.0);
+  EXPECT_GE(ms / es, 50.0);
+}
+
+TEST(ObserverRobustness, NominalDefaultStaysBelowTenMicrometres) {
+  const double e = ssError(Config::embeddedDefault());
+  ASSERT_TRUE(Config::embeddedDefault().getBool("observer", "bias_state"));
+  EXPECT_LE(e, 1e-5);  // measured 0.0037 mm
+}
+
+TEST(PlannedFeedforward, PaperConfigWithTheObserverIsNoWorseThanWithout) {
+  // The paper's bounds abs(u) <= 0.1, shortened and in the reduced formulation (same optimum,
+  // 10x cheaper than the literal one; the full run is config/studies/paper_feedforward.ini).
+  Config c = shipped("paper_circle.ini");
+  ASSERT_EQ(c.getString("mpc", "feedforward"), "planned");
+  c.set("mpc.formulation=reduced");
+  c.set("simulation.duration_s=40");
+  c.set("metrics.steady_state_start_s=20");
+  const RunOutcome planned = runScenario(c);
+  Config post = c;
+  post.set("mpc.feedforward=post");
+  const RunOutcome clipped = runScenario(post);
+  const double alone = ssError(mpcAlone(c));
+  const double with = planned.metrics.get("rms_position_error_m_ss");
+  std::printf("paper config: MPC+DO planned %.1f mm, post %.1f mm, MPC alone %.1f mm\n", with * 1e3,
+              clipped.metrics.get("rms_position_error_m_ss") * 1e3, alone * 1e3);
+  EXPECT_LE(with, alone);  // measured 26.6 against 28.6 mm (post: 524 mm)
+  // Planned: the MPC bounds the applied command, so nothing is clipped after the solve.
+  EXPECT_EQ(planned.metrics.get("feedforward_clipped_steps"), 0.0);
+  EXPECT_GT(clipped.metrics.get("feedforward_clipped_steps"), 300.0);  // measured 1067
+  for (const auto& r : planned.records) {
+    ASSERT_LE(std::abs(r.command(0)), 0.1 + 1e-9) << "t = " << r.t;
+    ASSERT_LE(std::abs(r.command(1)), 0.1 + 1e-9) << "t = " << r.t;
+  }
+}
+
+TEST(PlannedFeedforward, RobustConfigTracksWithItsOwnModel) {
+  const Config c = shipped("robust_circle.ini");
+  ASSERT_EQ(c.getString("observer", "model"), "own");
+  const RunOutcome run = runScenario(c);
+  const double with = run.metrics.get("rms_position_error_m_ss"), alone = ssError(mpcAlone(c));
+  std::printf("robust_circle: MPC+DO %.4f mm, MPC %.3f mm, scale %.4f\n", with * 1e3, alone * 1e3,
+              run.metrics.get("frequency_scale_hat_final"));
+  EXPECT_LT(with, 3e-4);                                                  // measured 0.094 mm
+  EXPECT_GE(alone / with, 10.0);                                          // measured 29x
+  EXPECT_NEAR(run.metrics.get("frequency_scale_hat_final"), 1.03, 3e-3);  // measured 1.0291
+  EXPECT_EQ(run.metrics.get("fallback_steps"), 0.0);
+}
+
+}  // namespace
+}  // namespace agtrack
