@@ -6,6 +6,7 @@
 #include "agtrack/model/polar.hpp"
 #include "agtrack/model/unicycle.hpp"
 #include "agtrack/observer/feedforward.hpp"
+#include "agtrack/reference/broadcast.hpp"
 
 namespace agtrack {
 
@@ -15,7 +16,9 @@ HybridController::HybridController(std::unique_ptr<Controller> feedback,
     : feedback_(std::move(feedback)),
       observer_(std::move(observer)),
       options_(options),
-      period_(period_s) {
+      period_(period_s),
+      net_(options.actuator, period_s),
+      sent_(options.actuator, period_s) {
   const bool polar = options_.model == ObserverModel::kPolar;
   if (!polar && options_.channel == DisturbanceChannel::kErrorState && observer_) {
     throw std::invalid_argument(
@@ -28,6 +31,15 @@ HybridController::HybridController(std::unique_ptr<Controller> feedback,
   if (options_.feedforward == FeedforwardMode::kPlanned &&
       (options_.horizon < 1 || options_.steps_per_prediction < 1)) {
     throw std::invalid_argument("a planned feed-forward needs the MPC horizon (n >= 1)");
+  }
+  if (!options_.actuator.ideal() && polar) {
+    throw std::invalid_argument(
+        "controller.assumed_lag_tau_s / assumed_delay_s: the observer's polar one-step model "
+        "(observer.innovation = polar, the paper's) has no lag or delay; use the pose innovation");
+  }
+  if (observer_) {
+    const LagStep& lag = sent_.lag();
+    observer_->setActuatorDynamics(options_.actuator.delay_steps, lag.a, lag.g);
   }
   if (observer_ && options_.feedforward == FeedforwardMode::kPlanned) {
     forecast_.input.setZero(2, options_.horizon);
@@ -81,6 +93,20 @@ void HybridController::planForecast() {
   }
 }
 
+// The context of the feedback law: the time, pose, velocity and reference at which the command
+// sent now takes effect (the predictor for dead time), or `ctx` itself for ideal actuators.
+ControlContext HybridController::whenTheCommandActs(const ControlContext& ctx) const {
+  ControlContext c = ctx;
+  if (options_.actuator.ideal()) return c;
+  net_.predict(ctx.pose, c.pose, c.velocity);
+  c.pose(2) = wrapAngle(c.pose(2));
+  const double delay = options_.actuator.delay_steps * period_;
+  c.t = ctx.t + delay;
+  c.reference = ctx.preview_source ? ctx.preview_source->at(c.t)
+                                   : extrapolateConstantTwist(ctx.reference, delay);
+  return c;
+}
+
 Twist2 HybridController::compute(const ControlContext& ctx, ControlDiagnostics& diag) {
   Twist2 u_d = Twist2::Zero();
   Twist2 u_m = Twist2::Zero();
@@ -88,17 +114,19 @@ Twist2 HybridController::compute(const ControlContext& ctx, ControlDiagnostics& 
     diag.d_hat = observer_->estimate();  // predicted d(k) from the update at k-1
     recordObserver(diag);
   }
+  ControlContext acting = whenTheCommandActs(ctx);
   if (observer_ && options_.feedforward == FeedforwardMode::kPlanned) {
     planForecast();
-    ControlContext planned = ctx;
-    planned.forecast = &forecast_;
-    u_m = feedback_->compute(planned, diag);
+    acting.forecast = &forecast_;
+    u_m = feedback_->compute(acting, diag);
     u_d = forecast_.input.col(0);
     diag.feedforward_planned = true;
   } else {
-    u_m = feedback_->compute(ctx, diag);
-    if (observer_) u_d = postFeedforward(ctx, diag);
+    u_m = feedback_->compute(acting, diag);
+    if (observer_) u_d = postFeedforward(acting, diag);
   }
+  // The disturbance enters with the command, so this command's compensation is delta_hat(k).
+  delta_sent_ = observer_ ? observer_->channelEstimate() : Eigen::Vector2d::Zero();
   diag.u_feedback = u_m;
   diag.u_feedforward = u_d;
   return u_m - u_d;
@@ -107,13 +135,20 @@ Twist2 HybridController::compute(const ControlContext& ctx, ControlDiagnostics& 
 void HybridController::observe(const ControlContext& ctx, const Twist2& applied,
                                const Pose2& next_pose, const ReferenceSample& next_reference) {
   feedback_->observe(ctx, applied, next_pose, next_reference);
-  if (!observer_) return;
+  if (observer_) updateObserver(ctx, applied, next_pose, next_reference);
+  const bool velocity = options_.channel == DisturbanceChannel::kVelocity;
+  net_.advance(velocity ? Twist2(applied + delta_sent_) : applied);
+  sent_.advance(applied);
+}
+
+void HybridController::updateObserver(const ControlContext& ctx, const Twist2& applied,
+                                      const Pose2& next_pose,
+                                      const ReferenceSample& next_reference) {
   const Eigen::Vector2d& D = observer_->options().direction;
   const bool channels = observer_->channels() == 2;
   if (options_.model == ObserverModel::kUnicycle) {
     Eigen::Matrix<double, 3, 2> B;
-    const Pose2 predicted =
-        unicycleStep(ctx.pose, applied, period_, Integration::kEuler, nullptr, &B);
+    const Pose2 predicted = sent_.oneStep(ctx.pose, applied, &B);
     innovation3_ = next_pose - predicted;
     innovation3_(2) = wrapAngle(innovation3_(2));
     if (channels) {

@@ -34,6 +34,7 @@ Twist2 MpcController::compute(const ControlContext& ctx, ControlDiagnostics& dia
   in.reference = ctx.reference;
   in.preview = &preview_;
   in.u_prev = u_prev_;
+  in.velocity = ctx.velocity;
   if (ctx.forecast) {
     in.input_offset = &ctx.forecast->input;
     if (ctx.forecast->drift.cols() > 0) in.drift = &ctx.forecast->drift;

@@ -424,6 +424,14 @@ void addController(std::vector<OptionDef>& t) {
   t.push_back(choice("controller", "type", "kanayama",
                      "feedback law: kanayama (baseline) or mpc (relaxing-factor MPC, eqs. 22-31)",
                      {"kanayama", "mpc"}));
+  t.push_back(number("controller", "assumed_lag_tau_s", "0",
+                     "the actuator lag the controller believes in [s] (the plant's is "
+                     "robot.lag_tau_s; 0 = none)",
+                     0, 2));
+  t.push_back(number("controller", "assumed_delay_s", "0",
+                     "the command delay the controller believes in [s], a multiple of "
+                     "simulation.period_s (the plant's is robot.delay_s)",
+                     0, 2));
   t.push_back(number("kanayama", "kx", "2", "longitudinal gain [1/s]", 0));
   t.push_back(number("kanayama", "ky", "60", "lateral gain [1/m^2]", 0));
   t.push_back(number("kanayama", "ktheta", "6", "heading gain [1/m]", 0));

@@ -172,7 +172,8 @@ void ModelPredictiveController::reset() {
 
 MpcResult ModelPredictiveController::step(const MpcInput& in) {
   Impl& m = *impl_;
-  m.problem.update(in.pose, in.reference, in.preview, in.u_prev, in.input_offset, in.drift);
+  m.problem.update(in.pose, in.reference, in.preview, in.u_prev, in.input_offset, in.drift,
+                   in.velocity);
   if (!m.pre) m.problem.bounds(m.lower, m.upper);  // the input bounds move with the offset
   MpcResult r;
   const bool warm = m.options.warm_start && m.has_plan;

@@ -123,6 +123,15 @@ void MpcOptions::validate(double control_period_s) const {
   validateWeights(*this);
   validateBounds(*this);
   validateSolver(*this);
+  if (!(std::isfinite(lag_tau_s) && lag_tau_s >= 0.0 && lag_tau_s <= 10.0)) {
+    throw std::invalid_argument("controller.assumed_lag_tau_s = " + std::to_string(lag_tau_s) +
+                                ": must be in [0, 10]");
+  }
+  if (lag_tau_s > 0.0 && model != MpcModel::kUnicycle) {
+    throw std::invalid_argument("controller.assumed_lag_tau_s = " + std::to_string(lag_tau_s) +
+                                ": the polar model (mpc.model = polar, the paper's, for "
+                                "reproduction) has no lag; use mpc.model = unicycle");
+  }
 }
 
 }  // namespace agtrack

@@ -16,7 +16,8 @@ MpcProblem::MpcProblem(const MpcOptions& options, double control_period_s)
       s_(options.model == MpcModel::kUnicycle ? 3 : 2),
       literal_(options.formulation == MpcFormulation::kLiteral),
       unicycle_(options.model == MpcModel::kUnicycle),
-      dt_(options.predictionPeriod(control_period_s)) {
+      dt_(options.predictionPeriod(control_period_s)),
+      lag_(options.lag_tau_s, options.predictionPeriod(control_period_s)) {
   options.validate(control_period_s);
   Vs_ = options.V.topLeftCorner(s_, s_);
   feed_forward_.setZero(2, n_);
@@ -34,7 +35,8 @@ MpcProblem::MpcProblem(const MpcOptions& options, double control_period_s)
 
 void MpcProblem::update(const Pose2& pose, const ReferenceSample& reference,
                         const std::vector<ReferenceSample>* preview, const Twist2& u_prev,
-                        const Eigen::Matrix2Xd* input_offset, const Eigen::Matrix2Xd* drift) {
+                        const Eigen::Matrix2Xd* input_offset, const Eigen::Matrix2Xd* drift,
+                        const Twist2& velocity) {
   for (const Eigen::Matrix2Xd* m : {input_offset, drift}) {
     if (m && m->cols() != n_) {
       throw std::invalid_argument(
@@ -61,6 +63,7 @@ void MpcProblem::update(const Pose2& pose, const ReferenceSample& reference,
   }
   pose_ = pose;
   u_prev_ = u_prev;
+  nu0_ = velocity;
   for (int j = 0; j < n_; ++j) {
     // Step j runs from t + j dt to t + (j+1) dt: its reference input is the sample at its start.
     const ReferenceSample& start = (j == 0 || !have_preview) ? reference : (*preview)[j - 1];
@@ -152,10 +155,13 @@ void MpcProblem::rollout(const Eigen::Matrix2Xd& U, bool jacobians) {
     return;
   }
   Pose2 eta = pose_;
+  Twist2 nu = nu0_;
   for (int j = 0; j < n_; ++j) {
     const auto k = static_cast<size_t>(j);
-    eta = jacobians ? unicycleStep(eta, U.col(j), dt_, options_.integration, &A_[k], &B_[k])
-                    : unicycleStep(eta, U.col(j), dt_, options_.integration);
+    const Twist2 mean = lag_.mean(U.col(j), nu);  // = U_j without a lag
+    eta = jacobians ? unicycleStep(eta, mean, dt_, options_.integration, &A_[k], &B_[k])
+                    : unicycleStep(eta, mean, dt_, options_.integration);
+    nu = lag_.next(U.col(j), nu);
     states_.col(j) = referenceFrameError(eta, ref_poses_.col(j), jacobians ? &J_[k] : nullptr);
   }
 }
@@ -169,12 +175,16 @@ double MpcProblem::trackingCost(Eigen::Matrix2Xd* gU) {
   if (!gU) return f;
   // Adjoint (backward) recursion: O(n). lambda = dJ / d(state after step j).
   if (unicycle_) {
+    // lambda = dJ / d eta_{j+1}, mu = dJ / d nu_{j+1} (zero without a lag: a = 1, g = 0).
     Eigen::Vector3d lambda = Eigen::Vector3d::Zero();
+    Twist2 mu = Twist2::Zero();
     for (int j = n_ - 1; j >= 0; --j) {
       const auto k = static_cast<size_t>(j);
       const double w = j == n_ - 1 ? options_.terminal_factor : 1.0;
       lambda += J_[k].transpose() * (2.0 * w * (Vs_ * states_.col(j)));
-      gU->col(j) = B_[k].transpose() * lambda;
+      const Twist2 b = B_[k].transpose() * lambda;  // dJ / d mean velocity of step j
+      gU->col(j) = (1.0 - lag_.g) * b + lag_.a * mu;
+      mu = lag_.g * b + (1.0 - lag_.a) * mu;
       lambda = A_[k].transpose() * lambda;
     }
   } else {

@@ -16,10 +16,15 @@ void MpcProblem::stateJacobian() {
       for (int j = i; j < n_; ++j) dS_dU_.block(s_ * j, 2 * i, 2, 2) = G_;
       continue;
     }
-    Eigen::Matrix<double, 3, 2> M = B_[static_cast<size_t>(i)];
+    // M = d eta_{j+1} / dU_i, N = d nu_{j+1} / dU_i (through the lag; N = 0 without one).
+    Eigen::Matrix<double, 3, 2> M = (1.0 - lag_.g) * B_[static_cast<size_t>(i)];
+    Eigen::Matrix2d N = lag_.a * Eigen::Matrix2d::Identity();
     for (int j = i; j < n_; ++j) {
       dS_dU_.block<3, 2>(3 * j, 2 * i) = J_[static_cast<size_t>(j)] * M;
-      if (j + 1 < n_) M = A_[static_cast<size_t>(j + 1)] * M;
+      if (j + 1 < n_) {
+        M = A_[static_cast<size_t>(j + 1)] * M + lag_.g * B_[static_cast<size_t>(j + 1)] * N;
+        N *= 1.0 - lag_.a;
+      }
     }
   }
 }

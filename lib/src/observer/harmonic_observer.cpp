@@ -1,5 +1,6 @@
 #include "agtrack/observer/harmonic_observer.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -153,6 +154,7 @@ void HarmonicObserver::setupBlocks(const Exosystem& model) {
     Mc_.leftCols(nh_) = options_.direction * M_;
     Mc_.block<2, 2>(0, nh_).setIdentity();
   }
+  McG_ = Mc_;
   const double band = options_.frequency_max_ratio - options_.frequency_min_ratio;
   q_ = Eigen::VectorXd::Constant(n, options_.process_std * options_.process_std);
   p0_ = Eigen::VectorXd::Constant(n, options_.initial_std * options_.initial_std);
@@ -185,6 +187,35 @@ void HarmonicObserver::refreshTransition() {
     const double s = x_(scale_), c = b.correction >= 0 ? x_(b.correction) : 0.0;
     F_.block<2, 1>(b.index, scale_) = dz * (1.0 + c);
     if (b.correction >= 0) F_.block<2, 1>(b.index, b.correction) = dz * s;
+  }
+  refreshOutputDynamics();
+}
+
+void HarmonicObserver::setActuatorDynamics(int delay_steps, double lag_a, double lag_g) {
+  if (delay_steps < 0 || !(lag_a > 0.0 && lag_a <= 1.0) || !(lag_g >= 0.0 && lag_g < 1.0)) {
+    throw std::invalid_argument(
+        "HarmonicObserver::setActuatorDynamics: needs delay >= 0, a in (0, 1], g in [0, 1)");
+  }
+  delay_steps_ = delay_steps;
+  lag_a_ = lag_a;
+  lag_g_ = lag_g;
+  output_dynamics_ = delay_steps > 0 || lag_g > 0.0;
+  refreshOutputDynamics();
+}
+
+// McG = Mc blockdiag(G_i): G_i = Z_i^-d [(1 - g) I + g a (Z_i - (1 - a) I)^-1]; the bias mode
+// (Z = 1) is seen as it is.
+void HarmonicObserver::refreshOutputDynamics() {
+  if (!output_dynamics_) return;
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  for (int i = 0; i < num_blocks_; ++i) {
+    const Eigen::Matrix2d Z = F_.block<2, 2>(2 * i, 2 * i);
+    Eigen::Matrix2d Zinv_d = I;
+    const Eigen::Matrix2d Zinv = Z.inverse();
+    for (int k = 0; k < delay_steps_; ++k) Zinv_d = Zinv_d * Zinv;
+    const Eigen::Matrix2d G =
+        Zinv_d * ((1.0 - lag_g_) * I + lag_g_ * lag_a_ * (Z - (1.0 - lag_a_) * I).inverse());
+    McG_.middleCols<2>(2 * i).noalias() = Mc_.middleCols<2>(2 * i) * G;
   }
 }
 
@@ -275,7 +306,7 @@ void HarmonicObserver::designFixedGain(const Eigen::Ref<const Eigen::MatrixXd>& 
 void HarmonicObserver::riccatiGain(const Eigen::Ref<const Eigen::MatrixXd>& H) {
   // Predictor-form Riccati recursion for x(k+1) = F x + w, y = C x + v, C = H Mc (the extended
   // Kalman predictor when F is the Jacobian of the frequency-adaptive transition).
-  C_.noalias() = H * Mc_;
+  C_.noalias() = H * McG_;
   PCt_.noalias() = P_ * C_.transpose();
   S_.noalias() = C_ * PCt_;
   S_.diagonal().array() += options_.measurement_std * options_.measurement_std;
@@ -319,10 +350,10 @@ void HarmonicObserver::update(const Eigen::Ref<const Eigen::VectorXd>& y,
     designFixedGain(H);
   }
   // eq. 16 in filter form: the innovation is what the current estimate does not explain.
-  if (channels_ == 1) {
+  if (channels_ == 1 && !output_dynamics_) {
     innovation_ = y - H.col(0) * M_.dot(x_.head(nh_));
   } else {
-    channel_.noalias() = Mc_ * x_;
+    channel_.noalias() = McG_ * x_;
     innovation_ = y;
     innovation_.noalias() -= H * channel_;
   }

@@ -71,6 +71,22 @@ ObserverModel observerModel(const Config& c, const ObserverBelief& belief) {
   return ObserverModel::kUnicycle;
 }
 
+// [controller] assumed_*: the controller's belief about the actuators (never robot.*).
+ActuatorBelief actuatorBeliefFromConfig(const Config& c) {
+  ActuatorBelief b;
+  b.lag_tau_s = c.getDouble("controller", "assumed_lag_tau_s");
+  const double T = c.getDouble("simulation", "period_s");
+  const double delay = c.getDouble("controller", "assumed_delay_s");
+  const double steps = std::round(delay / T);
+  if (std::abs(delay - steps * T) > 1e-9 * std::max(1.0, delay / T)) {
+    throw ConfigError(c.source() + " [controller] assumed_delay_s = " + std::to_string(delay) +
+                      ": must be a multiple of simulation.period_s = " + std::to_string(T) +
+                      " (the predictor works in control periods)");
+  }
+  b.delay_steps = static_cast<int>(steps);
+  return b;
+}
+
 }  // namespace
 
 std::unique_ptr<Controller> buildController(const Config& c) {
@@ -88,8 +104,9 @@ std::unique_ptr<Controller> buildController(const Config& c) {
   const ObserverBelief belief = observerBeliefFromConfig(c);
   const ObserverModel model = observerModel(c, belief);
   auto observer = observerFromConfig(c, belief, model == ObserverModel::kPolar ? 2 : 3);
-  if (!observer) return feedback;
   CompensationOptions co;
+  co.actuator = actuatorBeliefFromConfig(c);
+  if (!observer && co.actuator.ideal()) return feedback;
   co.model = model;
   co.channel = belief.channel;
   co.min_abs_cos = c.getDouble("observer", "min_abs_cos");

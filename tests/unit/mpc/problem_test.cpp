@@ -48,11 +48,17 @@ Eigen::VectorXd randomVariables(std::mt19937& rng, const MpcProblem& p, bool lit
   return x;
 }
 
+// (model, formulation, integration, assumed actuator lag [s]; unicycle only)
 class ProblemGradient
-    : public ::testing::TestWithParam<std::tuple<MpcModel, MpcFormulation, Integration>> {
+    : public ::testing::TestWithParam<std::tuple<MpcModel, MpcFormulation, Integration, double>> {
  protected:
+  // The lagged model starts from a velocity state away from the plan.
+  Twist2 velocity() const {
+    return std::get<3>(GetParam()) > 0.0 ? Twist2(0.1, -0.4) : Twist2::Zero();
+  }
   MpcOptions options() const {
     MpcOptions o;
+    o.lag_tau_s = std::get<3>(GetParam());
     o.model = std::get<0>(GetParam());
     o.formulation = std::get<1>(GetParam());
     o.integration = std::get<2>(GetParam());
@@ -73,7 +79,7 @@ TEST_P(ProblemGradient, CostGradientMatchesCentralDifferences) {
   MpcProblem p(o, 0.02);
   for (int trial = 0; trial < 20; ++trial) {
     RandomStep s = randomStep(rng, o.horizon, 0.1);
-    p.update(s.pose, s.now, &s.preview, s.u_prev);
+    p.update(s.pose, s.now, &s.preview, s.u_prev, nullptr, nullptr, velocity());
     Eigen::VectorXd x = randomVariables(rng, p, o.formulation == MpcFormulation::kLiteral);
     Eigen::VectorXd g(p.dimension());
     const double f = p.cost(x.data(), g.data());
@@ -97,7 +103,7 @@ TEST_P(ProblemGradient, ConstraintJacobianMatchesCentralDifferences) {
   ASSERT_GT(m, 0);
   for (int trial = 0; trial < 10; ++trial) {
     RandomStep s = randomStep(rng, o.horizon, 0.1);
-    p.update(s.pose, s.now, &s.preview, s.u_prev);
+    p.update(s.pose, s.now, &s.preview, s.u_prev, nullptr, nullptr, velocity());
     Eigen::VectorXd x = randomVariables(rng, p, o.formulation == MpcFormulation::kLiteral);
     Eigen::VectorXd c(m), cp(m), cm(m), c2(m);
     std::vector<double> jac(static_cast<size_t>(m * d));
@@ -120,16 +126,30 @@ TEST_P(ProblemGradient, ConstraintJacobianMatchesCentralDifferences) {
   }
 }
 
+// Every model x formulation x integration; the lag for the unicycle only (the polar model is the
+// paper's and has none).
+std::vector<std::tuple<MpcModel, MpcFormulation, Integration, double>> gradientCases() {
+  std::vector<std::tuple<MpcModel, MpcFormulation, Integration, double>> cases;
+  for (const MpcModel m : {MpcModel::kUnicycle, MpcModel::kPolar}) {
+    for (const MpcFormulation f : {MpcFormulation::kReduced, MpcFormulation::kLiteral}) {
+      for (const Integration i : {Integration::kEuler, Integration::kExactArc}) {
+        for (const double lag : {0.0, 0.15}) {
+          if (lag == 0.0 || m == MpcModel::kUnicycle) cases.emplace_back(m, f, i, lag);
+        }
+      }
+    }
+  }
+  return cases;
+}
+
 INSTANTIATE_TEST_SUITE_P(
-    ModelsAndFormulations, ProblemGradient,
-    ::testing::Combine(::testing::Values(MpcModel::kUnicycle, MpcModel::kPolar),
-                       ::testing::Values(MpcFormulation::kReduced, MpcFormulation::kLiteral),
-                       ::testing::Values(Integration::kEuler, Integration::kExactArc)),
+    ModelsAndFormulations, ProblemGradient, ::testing::ValuesIn(gradientCases()),
     [](const auto& param_info) {
       return std::string(std::get<0>(param_info.param) == MpcModel::kUnicycle ? "Unicycle"
                                                                               : "Polar") +
              (std::get<1>(param_info.param) == MpcFormulation::kReduced ? "Reduced" : "Literal") +
-             (std::get<2>(param_info.param) == Integration::kEuler ? "Euler" : "ExactArc");
+             (std::get<2>(param_info.param) == Integration::kEuler ? "Euler" : "ExactArc") +
+             (std::get<3>(param_info.param) > 0.0 ? "Lagged" : "");
     });
 
 TEST(MpcProblem, LiteralAndReducedCostsAgreeAtMinimalSlack) {

@@ -27,6 +27,10 @@ struct ControlContext {
   ReferenceSample reference;                  ///< the reference at t, as received
   const Reference* preview_source = nullptr;  ///< for a full preview; null = current state only
   Twist2 last_command = Twist2::Zero();       ///< command applied at step k-1
+  /// The believed velocity of the robot at t (the actuator-lag state; zero for ideal
+  /// actuators). With an assumed delay the hybrid controller hands the feedback law the pose,
+  /// time, reference and velocity at which its command takes effect.
+  Twist2 velocity = Twist2::Zero();
   /// Set by the hybrid controller when the feed-forward is planned inside the MPC; else null.
   const DisturbanceForecast* forecast = nullptr;
 };

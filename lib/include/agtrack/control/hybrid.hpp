@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "agtrack/control/controller.hpp"
+#include "agtrack/model/actuator.hpp"
 #include "agtrack/observer/harmonic_observer.hpp"
 #include "agtrack/sim/closed_loop.hpp"
 
@@ -32,9 +33,14 @@ struct CompensationOptions {
   FeedforwardMode feedforward = FeedforwardMode::kPost;
   int horizon = 0;               ///< kPlanned: MPC prediction steps n
   int steps_per_prediction = 1;  ///< kPlanned: dt_pred / T
+  /// The controller's belief about the actuators ([controller] assumed_*): the feedback law
+  /// plans from the pose predicted over the delay, and the observer's innovation uses the same
+  /// lagged, delayed one-step model.
+  ActuatorBelief actuator;
 };
 
-/// u = u_m - u_d. Without an observer it is the feedback law alone (d_hat = 0).
+/// u = u_m - u_d. Without an observer it is the feedback law alone (d_hat = 0), behind the
+/// actuator predictor when the controller believes in a lag or delay.
 class HybridController final : public Controller {
  public:
   /// `observer` may be empty (no compensation). Throws std::invalid_argument for a combination
@@ -49,6 +55,9 @@ class HybridController final : public Controller {
  private:
   void recordObserver(ControlDiagnostics& diagnostics) const;
   Twist2 postFeedforward(const ControlContext& context, ControlDiagnostics& diagnostics) const;
+  ControlContext whenTheCommandActs(const ControlContext& context) const;
+  void updateObserver(const ControlContext& context, const Twist2& applied, const Pose2& next_pose,
+                      const ReferenceSample& next_reference);
   void planForecast();
 
   std::unique_ptr<Controller> feedback_;
@@ -63,6 +72,11 @@ class HybridController final : public Controller {
   Eigen::Matrix<double, 3, 2> H32_ = Eigen::Matrix<double, 3, 2>::Zero();
   Eigen::Matrix2d H22_ = Eigen::Matrix2d::Zero();
   DisturbanceForecast forecast_;
+  // The believed actuators, fed with the commands the robot receives: net_ with the estimated
+  // disturbance added (what moves it: the predictor's input), sent_ without (the observer's
+  // one-step model, whose innovation then holds the disturbance).
+  ActuatorPredictor net_, sent_;
+  Eigen::Vector2d delta_sent_ = Eigen::Vector2d::Zero();  // delta_hat(k) behind this command
 };
 
 }  // namespace agtrack

@@ -41,6 +41,9 @@ struct MpcInput {
   /// kPolar only w_r is used and null means w_r constant. Must outlive the call.
   const std::vector<ReferenceSample>* preview = nullptr;
   Twist2 u_prev = Twist2::Zero();  ///< u_m(k-1), the feedback input applied at the last step
+  /// The believed velocity of the robot when the plan starts (the lag state; used only with
+  /// MpcOptions::lag_tau_s > 0).
+  Twist2 velocity = Twist2::Zero();
   /// Planned feed-forward: u_d(k + j) (2 x n). The bounds then apply to u_m - u_d (the command
   /// the robot receives) instead of u_m. Null = no offset. Must outlive the call.
   const Eigen::Matrix2Xd* input_offset = nullptr;

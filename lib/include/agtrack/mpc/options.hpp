@@ -88,6 +88,10 @@ struct MpcOptions {
   double max_solve_time_s = 0.0;                  ///< wall budget per solve; 0 = none
   bool warm_start = true;                         ///< start from the shifted previous plan
   Integration integration = Integration::kEuler;  ///< unicycle prediction (eq. 1 is Euler)
+  /// The controller's belief about the actuator lag [s] (controller.assumed_lag_tau_s): with
+  /// tau > 0 the unicycle prediction carries the velocity as a state, driven by the plan through
+  /// the first-order lag (model/actuator.hpp). 0 = the velocity follows the command at once.
+  double lag_tau_s = 0.0;
 
   /// Throws std::invalid_argument "mpc.<key> = <value>: <rule>" for the first broken rule.
   /// `control_period_s` is T: dt_pred must be 0 or a positive integer multiple of it.

@@ -9,12 +9,15 @@
 //   kLiteral only: U_j - u_max (2n), u_min - U_j (2n),
 //                  du_j - du_max - gamma_j c_max (2n), du_min + gamma_j c_min - du_j (2n)
 //   state bounds (when enabled): S_j - p_max (s n), p_min - S_j (s n),
+// With an assumed actuator lag the unicycle state is (eta, nu): the plan U drives the velocity
+// nu through the lag and the pose moves with its mean over each step (model/actuator.hpp).
 // where U_j = u_m(k+j), du_j = U_j - U_{j-1} (U_{-1} = u_m(k-1)), S_j the predicted bounded state
 // at step j+1 (s = 3: [e_long, e_lat, e_theta] for the unicycle; s = 2: [e, theta_e] for polar).
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "agtrack/model/actuator.hpp"
 #include "agtrack/model/types.hpp"
 #include "agtrack/mpc/options.hpp"
 #include "agtrack/mpc/solver.hpp"
@@ -36,7 +39,7 @@ class MpcProblem final : public NlpCallbacks {
   void update(const Pose2& pose, const ReferenceSample& reference,
               const std::vector<ReferenceSample>* preview, const Twist2& u_prev,
               const Eigen::Matrix2Xd* input_offset = nullptr,
-              const Eigen::Matrix2Xd* drift = nullptr);
+              const Eigen::Matrix2Xd* drift = nullptr, const Twist2& velocity = Twist2::Zero());
 
   int horizon() const { return n_; }
   int stateDimension() const { return s_; }
@@ -89,6 +92,8 @@ class MpcProblem final : public NlpCallbacks {
   Eigen::Matrix3Xd ref_poses_;                    // preview poses (unicycle)
   Eigen::Vector2d p0_ = Eigen::Vector2d::Zero();  // polar state at k
   Eigen::Matrix2d G_ = Eigen::Matrix2d::Zero();   // polar input matrix, alpha frozen
+  LagStep lag_;                                   // the believed actuator lag over dt_
+  Twist2 nu0_ = Twist2::Zero();                   // velocity state at the plan start
   Eigen::Matrix2Xd offset_;                       // input-bound shift per step (zero: none)
   Eigen::Matrix2Xd drift_;                        // polar error-state drift per step
   bool has_drift_ = false;

@@ -89,6 +89,14 @@ class HarmonicObserver {
   void update(const Eigen::Ref<const Eigen::VectorXd>& y,
               const Eigen::Ref<const Eigen::MatrixXd>& H);
 
+  /// What the innovation sees of the disturbance when the controller believes in an actuator lag
+  /// and delay: the disturbance enters with the command, so the one-step innovation holds it
+  /// delayed by `delay_steps` and filtered by the lag. For the exosystem this is the linear map
+  /// delta_seen(k) = Mc Z^-d [(1 - g) I + g a (Z - (1 - a) I)^-1] x(k) (exact once the
+  /// disturbance has followed the model for a while), so d_hat is not a delayed copy of d.
+  /// Call before the first update; the ideal actuator leaves the observer as it is.
+  void setActuatorDynamics(int delay_steps, double lag_a, double lag_g);
+
   /// kFixed: designs the constant gain L = l (H'H)^-1 H' for this H now (otherwise done at the
   /// first update) and holds it. The design assumes H constant: for a later H2 the error
   /// dynamics are Z - s l M with s = (H'H)^-1 H' H2, i.e. the placed poles only while s = 1.
@@ -142,6 +150,7 @@ class HarmonicObserver {
   void checkH(const Eigen::Ref<const Eigen::MatrixXd>& H) const;
   void riccatiGain(const Eigen::Ref<const Eigen::MatrixXd>& H);
   void refreshTransition();
+  void refreshOutputDynamics();
   void clampFrequencies();
   double ratio(const Block& b) const;
 
@@ -156,6 +165,10 @@ class HarmonicObserver {
   Eigen::MatrixXd F_;     // transition Jacobian (= Z for the linear observer)
   Eigen::RowVectorXd M_;  // 1 x 2N
   Eigen::MatrixXd Mc_;    // channels x n: output map of the state to the disturbance input
+  Eigen::MatrixXd McG_;   // Mc with the believed delay and lag (= Mc for ideal actuators)
+  bool output_dynamics_ = false;
+  int delay_steps_ = 0;
+  double lag_a_ = 1.0, lag_g_ = 0.0;
   Eigen::VectorXd x_;
   Eigen::MatrixXd P_;
   Eigen::MatrixXd L_;
