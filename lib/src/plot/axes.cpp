@@ -11,7 +11,9 @@
 namespace agtrack {
 namespace {
 
-using plot_detail::finiteSample;
+using plot_detail::drawnSample;
+using plot_detail::SampleState;
+using plot_detail::sampleState;
 
 std::string withUnit(const std::string& label, const std::string& unit) {
   return unit.empty() ? label : label + " [" + unit + "]";
@@ -31,12 +33,30 @@ void merge(std::pair<double, double>& into, const std::pair<double, double>& r) 
 }
 
 // Only samples that are drawn count: (NaN, 1) must not stretch the y axis to include 1.
-void mergeDrawnSamples(const Series& s, std::pair<double, double>& xr,
+void mergeDrawnSamples(const Series& s, bool log_y, std::pair<double, double>& xr,
                        std::pair<double, double>& yr) {
   for (std::size_t i = 0; i < s.x.size(); ++i) {
-    if (!finiteSample(s, i)) continue;
+    if (!drawnSample(s, i, log_y)) continue;
     if (s.kind != Series::Kind::kHLine) merge(xr, {s.x[i], s.x[i]});
-    if (s.kind != Series::Kind::kVLines) merge(yr, {s.y[i], s.y[i]});
+    if (s.kind != Series::Kind::kVLines && s.kind != Series::Kind::kVSpan) {
+      merge(yr, {s.y[i], s.y[i]});
+    }
+  }
+}
+
+std::size_t countState(const std::vector<Series>& series, bool log_y, SampleState state) {
+  std::size_t count = 0;
+  for (const Series& s : series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) count += sampleState(s, i, log_y) == state;
+  }
+  return count;
+}
+
+void requirePositive(const std::optional<std::pair<double, double>>& limits, const char* what) {
+  if (limits && !(limits->first > 0.0)) {
+    throw std::invalid_argument(
+        std::string("Axes::") + what + ": a log axis needs y limits > 0, got [" +
+        std::to_string(limits->first) + ", " + std::to_string(limits->second) + "]");
   }
 }
 
@@ -112,6 +132,31 @@ void Axes::addVLines(const std::vector<double>& xs, LineStyle style, std::string
   series_.back().dashed = style.dashed;
 }
 
+void Axes::addVSpan(double x_lo, double x_hi, Color color, std::string label) {
+  if (!std::isfinite(x_lo) || !std::isfinite(x_hi) || x_lo > x_hi) {
+    throw std::invalid_argument("Axes::addVSpan: need finite x_lo <= x_hi, got [" +
+                                std::to_string(x_lo) + ", " + std::to_string(x_hi) + "] (span '" +
+                                label + "')");
+  }
+  addXy(Series::Kind::kVSpan, {x_lo, x_hi}, {0.0, 0.0}, nullptr, color, std::move(label),
+        "addVSpan");
+}
+
+void Axes::addWrappedLine(const std::vector<double>& x, const std::vector<double>& y, double period,
+                          LineStyle style, std::string label) {
+  if (!(period > 0.0) || !std::isfinite(period)) {
+    throw std::invalid_argument("Axes::addWrappedLine: period must be finite and > 0, got " +
+                                std::to_string(period) + " (series '" + label + "')");
+  }
+  addLine(x, y, style, std::move(label));
+  series_.back().wrap_period = period;
+}
+
+void Axes::setYScale(AxisScale scale) {
+  if (scale == AxisScale::kLog) requirePositive(y_limits_, "setYScale");
+  y_scale_ = scale;
+}
+
 void Axes::set3dView(const View3d& view) { view3d_ = view; }
 
 void Axes::addLine3d(const std::vector<double>& x, const std::vector<double>& y,
@@ -131,7 +176,11 @@ void Axes::addScatter3d(const std::vector<double>& x, const std::vector<double>&
 
 void Axes::setXLimits(double lo, double hi) { x_limits_ = checkedLimits(lo, hi, "setXLimits"); }
 
-void Axes::setYLimits(double lo, double hi) { y_limits_ = checkedLimits(lo, hi, "setYLimits"); }
+void Axes::setYLimits(double lo, double hi) {
+  const auto limits = checkedLimits(lo, hi, "setYLimits");
+  if (y_scale_ == AxisScale::kLog) requirePositive(limits, "setYLimits");
+  y_limits_ = limits;
+}
 
 Limits Axes::limits() const {
   std::pair<double, double> xr = dataRange({}), yr = dataRange({});
@@ -146,27 +195,29 @@ Limits Axes::limits() const {
       merge(yr, {p.y(), p.y()});
     }
   } else {
-    for (const Series& s : series_) mergeDrawnSamples(s, xr, yr);
+    for (const Series& s : series_) mergeDrawnSamples(s, logY(), xr, yr);
   }
   // A 3-D box ends on ticks already; its labels get room from the panel layout.
   const double padding = view3d_ ? 0.01 : 0.05;
   const auto [x_lo, x_hi] = x_limits_.value_or(axisRange(xr.first, xr.second, padding));
-  const auto [y_lo, y_hi] = y_limits_.value_or(axisRange(yr.first, yr.second, padding));
+  const auto [y_lo, y_hi] = y_limits_.value_or(logY() ? logAxisRange(yr.first, yr.second, padding)
+                                                      : axisRange(yr.first, yr.second, padding));
   return {x_lo, x_hi, y_lo, y_hi};
 }
 
 std::size_t Axes::nonFiniteCount() const {
-  std::size_t count = 0;
-  for (const Series& s : series_) {
-    for (std::size_t i = 0; i < s.x.size(); ++i) count += finiteSample(s, i) ? 0 : 1;
-  }
-  return count;
+  return countState(series_, logY(), SampleState::kNonFinite);
+}
+
+std::size_t Axes::nonPositiveCount() const {
+  return countState(series_, logY(), SampleState::kNonPositive);
 }
 
 bool Axes::empty() const {
   for (const Series& s : series_) {
+    if (s.kind == Series::Kind::kVSpan) continue;  // a backdrop is not data
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-      if (finiteSample(s, i)) return false;
+      if (drawnSample(s, i, logY())) return false;
     }
   }
   return true;

@@ -35,7 +35,7 @@ Box3d computeBox(const Axes& axes) {
     if (s.kind != Series::Kind::kLine && s.kind != Series::Kind::kScatter) continue;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       // Only samples that are drawn count, as in the 2-D panels.
-      if (!finiteSample(s, i)) continue;
+      if (!drawnSample(s, i, false)) continue;
       extend(ranges[0], s.x[i]);
       extend(ranges[1], s.y[i]);
       if (!s.z.empty()) extend(ranges[2], s.z[i]);

@@ -28,7 +28,8 @@ std::vector<cv::Point2d> occupiedPixels(const Axes& axes, const PanelGeometry& g
     for (double k = 0; k <= n; ++k) out.push_back(a + (b - a) * (n > 0 ? k / n : 0.0));
   };
   for (const Series& s : axes.series()) {
-    if (s.kind == Series::Kind::kHLine && std::isfinite(s.y[0])) {
+    if (s.kind == Series::Kind::kVSpan) continue;  // a backdrop: a legend may cover it
+    if (s.kind == Series::Kind::kHLine && drawnSample(s, 0, axes.logY())) {
       const double y = g.toPixel(0, s.y[0]).y;
       along({0, y}, {double(size.width), y});
     } else if (s.kind == Series::Kind::kVLines) {
@@ -46,10 +47,10 @@ std::vector<cv::Point2d> occupiedPixels(const Axes& axes, const PanelGeometry& g
   return out;
 }
 
-std::size_t finiteSamples(const Series& s) {
+std::size_t drawnSamples(const Series& s, bool log_y) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
-    n += finiteSample(s, i) ? 1 : 0;
+    n += drawnSample(s, i, log_y) ? 1 : 0;
   }
   return n;
 }
@@ -110,7 +111,12 @@ void drawLegend(const Axes& axes, const PanelGeometry& g, cv::Mat& plot, bool av
     const double x0 = r.x + kPad;
     if (s.kind == Series::Kind::kScatter) {
       drawMarker(plot, {x0 + kSampleWidth / 2.0, cy}, s.marker, s.color);
-    } else if (s.kind == Series::Kind::kLine && finiteSamples(s) == 1) {
+    } else if (s.kind == Series::Kind::kVSpan) {
+      const int half = row_h / 2 - kRowGap / 2;
+      const cv::Rect swatch(int(x0), int(std::lround(cy)) - half, kSampleWidth, 2 * half);
+      cv::rectangle(plot, swatch, bgr(s.color), cv::FILLED);
+      cv::rectangle(plot, swatch, bgr(kBorderColor), 1);
+    } else if (s.kind == Series::Kind::kLine && drawnSamples(s, axes.logY()) == 1) {
       // Matches how the lone sample is drawn in the plot.
       drawMarker(plot, {x0 + kSampleWidth / 2.0, cy}, loneSampleMarker(s), s.color);
     } else {

@@ -2,6 +2,7 @@
 
 #include "panel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -13,10 +14,28 @@ namespace agtrack::plot_detail {
 namespace {
 
 constexpr Color kGridColor{228, 228, 228};
+constexpr Color kMinorGridColor{243, 243, 243};
+constexpr int kMinorTickLength = 3;
 constexpr Color kFrameColor{40, 40, 40};
 constexpr Color kNoteColor{110, 110, 110};
 
+// Spans are a backdrop: drawn first, so the grid and the data stay visible on top.
+void drawSpans(const Axes& axes, const PanelGeometry& g, cv::Mat& plot) {
+  for (const Series& s : axes.series()) {
+    if (s.kind != Series::Kind::kVSpan || !drawnSample(s, 0, false)) continue;
+    const double a = std::clamp(g.toPixel(s.x[0], 0).x, 0.0, double(plot.cols));
+    const double b = std::clamp(g.toPixel(s.x[1], 0).x, 0.0, double(plot.cols));
+    const int x0 = int(std::lround(a)), x1 = std::max(x0 + 1, int(std::lround(b)));
+    if (x0 >= plot.cols) continue;
+    cv::rectangle(plot, cv::Rect(x0, 0, x1 - x0, plot.rows), bgr(s.color), cv::FILLED);
+  }
+}
+
 void drawGrid(const PanelGeometry& g, cv::Mat& plot) {
+  for (const double y : g.y_ticks.minor) {
+    const double py = g.toPixel(0, y).y;
+    drawPolyline(plot, {{0.0, py}, {double(plot.cols), py}}, kMinorGridColor, 1.0, false);
+  }
   for (const double x : g.x_ticks.values) {
     const double px = g.toPixel(x, 0).x;
     drawPolyline(plot, {{px, 0.0}, {px, double(plot.rows)}}, kGridColor, 1.0, false);
@@ -32,8 +51,10 @@ void drawSeries(const Axes& axes, const Series& s, const PanelGeometry& g, cv::M
   const bool reference = s.kind == Series::Kind::kHLine || s.kind == Series::Kind::kVLines;
   if (reference && axes.view3d()) return;  // a screen-space line means nothing in a 3-D box
   switch (s.kind) {
+    case Series::Kind::kVSpan:
+      return;  // drawn before the grid (drawSpans)
     case Series::Kind::kHLine:
-      if (std::isfinite(s.y[0])) {
+      if (drawnSample(s, 0, axes.logY())) {
         const double py = g.toPixel(0, s.y[0]).y;
         drawPolyline(plot, {{0.0, py}, {w, py}}, s.color, s.width, s.dashed);
       }
@@ -95,6 +116,10 @@ void drawYAxis(const Axes& axes, const PanelGeometry& g, cv::Mat& img) {
     drawText(img, g.y_ticks.labels[i], {double(p.x - kTickLength - 4), y}, kTickFont, kFrameColor,
              HAlign::kRight, VAlign::kCenter);
   }
+  for (const double minor : g.y_ticks.minor) {
+    const int y = int(std::lround(p.y + g.toPixel(0, minor).y));
+    cv::line(img, {p.x - 1, y}, {p.x - 1 - kMinorTickLength, y}, bgr(kFrameColor), 1, cv::LINE_AA);
+  }
   if (!g.y_ticks.offset_label.empty()) {
     drawText(img, g.y_ticks.offset_label, {double(p.x), double(p.y - 4)}, kTickFont, kFrameColor,
              HAlign::kLeft, VAlign::kBottom);
@@ -106,16 +131,26 @@ void drawYAxis(const Axes& axes, const PanelGeometry& g, cv::Mat& img) {
   }
 }
 
+// "3 non-finite samples skipped", "12 samples <= 0 skipped (log axis)", or both; "" for none.
+std::string skippedNote(const Axes& axes) {
+  const std::size_t bad = axes.nonFiniteCount(), non_positive = axes.nonPositiveCount();
+  const auto samples = [](std::size_t n) { return n == 1 ? " sample" : " samples"; };
+  if (bad == 0 && non_positive == 0) return "";
+  if (non_positive == 0) return std::to_string(bad) + " non-finite" + samples(bad) + " skipped";
+  if (bad == 0)
+    return std::to_string(non_positive) + samples(non_positive) + " <= 0 skipped (log axis)";
+  return std::to_string(bad) + " non-finite, " + std::to_string(non_positive) + " <= 0" +
+         samples(bad + non_positive) + " skipped (log axis)";
+}
+
 // Returns true when a note occupies the bottom-left corner of the plot area.
 bool drawNotes(const Axes& axes, cv::Mat& plot) {
   if (axes.empty()) {
     drawText(plot, "no data", {plot.cols / 2.0, plot.rows / 2.0}, kLabelFont, kNoteColor,
              HAlign::kCenter, VAlign::kCenter);
   }
-  const std::size_t skipped = axes.nonFiniteCount();
-  if (skipped == 0) return false;
-  const std::string note =
-      std::to_string(skipped) + " non-finite sample" + (skipped == 1 ? "" : "s") + " skipped";
+  const std::string note = skippedNote(axes);
+  if (note.empty()) return false;
   const cv::Size size = textSize(note, kNoteFont);
   const cv::Point2d anchor(kPad, plot.rows - kPad);
   cv::rectangle(
@@ -131,9 +166,12 @@ void forEachRun(const Axes& axes, const Series& s, const PanelGeometry& g,
                 const std::function<void(const std::vector<cv::Point2d>&)>& run) {
   std::optional<Box3d> box;
   if (axes.view3d()) box = computeBox(axes);
+  const bool log_y = axes.logY();
+  const bool wrapped = s.wrap_period > 0.0 && !box && !log_y;
   std::vector<cv::Point2d> points;
+  std::size_t last = 0;  // the previous sample of the current stretch
   for (std::size_t i = 0; i <= s.x.size(); ++i) {
-    if (i == s.x.size() || !finiteSample(s, i)) {
+    if (i == s.x.size() || !drawnSample(s, i, log_y)) {
       if (!points.empty()) run(points);
       points.clear();
       continue;
@@ -141,9 +179,18 @@ void forEachRun(const Axes& axes, const Series& s, const PanelGeometry& g,
     if (box) {
       const Eigen::Vector2d q = box->project(s.x[i], s.y[i], box->zOf(s, i));
       points.push_back(g.toPixel(q.x(), q.y()));
-    } else {
-      points.push_back(g.toPixel(s.x[i], s.y[i]));
+      continue;
     }
+    if (wrapped && !points.empty() && std::abs(s.y[i] - s.y[last]) > 0.5 * s.wrap_period) {
+      // A wrap: run on to the unwrapped value (off the panel, clipped), then come back in from
+      // the other side, instead of a vertical line across the panel.
+      const double shift = s.y[i] > s.y[last] ? -s.wrap_period : s.wrap_period;
+      points.push_back(g.toPixel(s.x[i], s.y[i] + shift));
+      run(points);
+      points.assign(1, g.toPixel(s.x[last], s.y[last] - shift));
+    }
+    points.push_back(g.toPixel(s.x[i], s.y[i]));
+    last = i;
   }
 }
 
@@ -151,8 +198,9 @@ void renderPanel(const Axes& axes, const PanelGeometry& g, cv::Mat& img) {
   cv::Mat plot = img(g.plot);  // a view: drawing through it cannot leave the plot area
   if (axes.view3d()) {
     draw3dBox(axes, g, img);
-  } else if (axes.grid()) {
-    drawGrid(g, plot);
+  } else {
+    drawSpans(axes, g, plot);
+    if (axes.grid()) drawGrid(g, plot);
   }
   for (const Series& s : axes.series()) drawSeries(axes, s, g, plot);
   if (!axes.view3d()) {

@@ -16,7 +16,8 @@ inline constexpr int kTickLength = 5;
 struct AxisTicks {
   std::vector<double> values;
   std::vector<std::string> labels;
-  double step = 0.0;
+  std::vector<double> minor;  ///< unlabelled ticks between the labelled ones (log axes)
+  double step = 0.0;          ///< 0 on a log axis, whose labelled ticks are not evenly spaced
   /// Non-empty when labels are relative to an offset (huge values with tiny steps, e.g. epoch
   /// times in seconds): "+1700000000".
   std::string offset_label;
@@ -26,10 +27,11 @@ struct PanelGeometry {
   cv::Rect cell;
   cv::Rect plot;  ///< plot area; data is drawn only inside it
   Limits limits;
+  bool log_y = false;
   AxisTicks x_ticks, y_ticks;
 
   /// Data -> pixel coordinates relative to the plot area: x_lo is column 0, x_hi column width,
-  /// y_hi row 0, y_lo row height.
+  /// y_hi row 0, y_lo row height (linear in log10(y) on a log axis; y must then be > 0).
   cv::Point2d toPixel(double x, double y) const;
 };
 

@@ -17,6 +17,7 @@ constexpr double kOffsetRatio = 1e6;
 constexpr int kMinTicks = 2;
 constexpr int kMaxTicks = 10;
 constexpr int kMinPlotSide = 20;
+constexpr double kMinMinorGapPx = 4.0;
 
 std::string offsetText(double offset) {
   char buffer[64];
@@ -61,37 +62,76 @@ AxisTicks labelTicks(double lo, double hi, int max_ticks) {
   return t;
 }
 
+// Labelled and minor ticks of a log axis. A range too narrow for 1-2-5 steps gets the linear
+// nice ticks, labelled with their step like a linear axis.
+AxisTicks logLabelTicks(double lo, double hi, int max_ticks) {
+  LogTicks lt = logTicks(lo, hi, max_ticks);
+  if (lt.linear) return labelTicks(lo, hi, max_ticks);
+  AxisTicks t;
+  t.labels = logTickLabels(lt.major);
+  t.values = std::move(lt.major);
+  t.minor = std::move(lt.minor);
+  return t;
+}
+
+// Position along an axis as a fraction of its length.
+double axisFraction(double v, double lo, double hi, bool log_axis) {
+  if (!log_axis) return (v - lo) / (hi - lo);
+  return (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo));
+}
+
+double smallestGapPx(const std::vector<double>& values, double lo, double hi, int length_px,
+                     bool log_axis) {
+  double gap = HUGE_VAL;
+  for (std::size_t i = 1; i < values.size(); ++i) {
+    gap = std::min(gap, std::abs(axisFraction(values[i], lo, hi, log_axis) -
+                                 axisFraction(values[i - 1], lo, hi, log_axis)) *
+                            length_px);
+  }
+  return gap;
+}
+
 int widestLabel(const AxisTicks& t) {
   int w = 0;
   for (const auto& label : t.labels) w = std::max(w, textSize(label, kTickFont).width);
   return w;
 }
 
-bool labelsFit(const AxisTicks& t, double lo, double hi, int length_px, bool horizontal) {
+bool labelsFit(const AxisTicks& t, double lo, double hi, int length_px, bool horizontal,
+               bool log_axis) {
   if (t.values.size() < 2) return true;
-  const double spacing_px = t.step / (hi - lo) * length_px;
   // Side by side labels need a word gap; stacked ones only a little air.
   const int needed = horizontal ? widestLabel(t) + 2 * kPad : digitHeight(kTickFont) + 4;
-  return spacing_px >= needed;
+  return smallestGapPx(t.values, lo, hi, length_px, log_axis) >= needed;
 }
 
 // About one tick per 110 px along x and 60 px along y, fewer where labels would collide; more
 // where the density rule would leave a single tick (short axes with 1-2-5 steps).
-AxisTicks fitTicks(double lo, double hi, int length_px, bool horizontal) {
+AxisTicks fitTicks(double lo, double hi, int length_px, bool horizontal, bool log_axis = false) {
+  const auto ticks = [&](int max_ticks) {
+    return log_axis ? logLabelTicks(lo, hi, max_ticks) : labelTicks(lo, hi, max_ticks);
+  };
   const int per_tick = horizontal ? 110 : 60;
   const int wanted = std::clamp(length_px / per_tick + 1, kMinTicks + 1, kMaxTicks);
-  AxisTicks best = labelTicks(lo, hi, kMinTicks);
+  AxisTicks best = ticks(kMinTicks);
   for (int max_ticks = wanted; max_ticks >= kMinTicks; --max_ticks) {
-    AxisTicks t = labelTicks(lo, hi, max_ticks);
-    if (labelsFit(t, lo, hi, length_px, horizontal)) {
+    AxisTicks t = ticks(max_ticks);
+    if (labelsFit(t, lo, hi, length_px, horizontal, log_axis)) {
       best = std::move(t);
       break;
     }
   }
   for (int max_ticks = wanted + 1; best.values.size() < 2 && max_ticks <= kMaxTicks; ++max_ticks) {
-    AxisTicks t = labelTicks(lo, hi, max_ticks);
-    if (t.values.size() >= 2 && labelsFit(t, lo, hi, length_px, horizontal)) best = std::move(t);
+    AxisTicks t = ticks(max_ticks);
+    if (t.values.size() >= 2 && labelsFit(t, lo, hi, length_px, horizontal, log_axis)) {
+      best = std::move(t);
+    }
   }
+  // Minor ticks closer than a few pixels would merge into a grey band.
+  std::vector<double> all = best.values;
+  all.insert(all.end(), best.minor.begin(), best.minor.end());
+  std::sort(all.begin(), all.end());
+  if (smallestGapPx(all, lo, hi, length_px, log_axis) < kMinMinorGapPx) best.minor.clear();
   return best;
 }
 
@@ -118,10 +158,11 @@ cv::Rect clampedRect(int x0, int y0, int x1, int y1) {
 }
 
 void chooseTicks(const Axes& axes, const Limits& data_limits, PanelGeometry& g) {
-  g.limits =
-      axes.equalAspect() ? equalAspect(data_limits, g.plot.width, g.plot.height) : data_limits;
+  // Equal pixels per unit mean nothing against a log axis.
+  const bool equal = axes.equalAspect() && !g.log_y;
+  g.limits = equal ? equalAspect(data_limits, g.plot.width, g.plot.height) : data_limits;
   g.x_ticks = fitTicks(g.limits.x_lo, g.limits.x_hi, g.plot.width, true);
-  g.y_ticks = fitTicks(g.limits.y_lo, g.limits.y_hi, g.plot.height, false);
+  g.y_ticks = fitTicks(g.limits.y_lo, g.limits.y_hi, g.plot.height, false, g.log_y);
 }
 
 // Plot rectangle left after reserving room for the labels the current ticks need.
@@ -145,13 +186,15 @@ cv::Rect plotRectFor(const Axes& axes, const PanelGeometry& g, int top) {
 }  // namespace
 
 cv::Point2d PanelGeometry::toPixel(double x, double y) const {
-  return {(x - limits.x_lo) / (limits.x_hi - limits.x_lo) * plot.width,
-          (limits.y_hi - y) / (limits.y_hi - limits.y_lo) * plot.height};
+  const double px = (x - limits.x_lo) / (limits.x_hi - limits.x_lo) * plot.width;
+  if (log_y) return {px, (1.0 - axisFraction(y, limits.y_lo, limits.y_hi, true)) * plot.height};
+  return {px, (limits.y_hi - y) / (limits.y_hi - limits.y_lo) * plot.height};
 }
 
 PanelGeometry computeGeometry(const Axes& axes, const cv::Rect& cell) {
   PanelGeometry g;
   g.cell = cell;
+  g.log_y = axes.logY();
   const Limits data_limits = axes.limits();
   const int top = cell.y + titleBand(axes);
   if (axes.view3d()) {

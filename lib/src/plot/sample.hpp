@@ -8,9 +8,23 @@
 
 namespace agtrack::plot_detail {
 
-/// True when every coordinate of sample `i` of `s` is finite (z only for 3-D series).
-inline bool finiteSample(const Series& s, std::size_t i) {
-  return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (s.z.empty() || std::isfinite(s.z[i]));
+enum class SampleState { kDrawn, kNonFinite, kNonPositive };
+
+/// Whether sample `i` of `s` is drawn: every coordinate its kind uses is finite (z only for
+/// 3-D series; reference lines and spans use x or y alone) and, on a log y axis, y > 0.
+inline SampleState sampleState(const Series& s, std::size_t i, bool log_y) {
+  const bool uses_x = s.kind != Series::Kind::kHLine;
+  const bool uses_y = s.kind != Series::Kind::kVLines && s.kind != Series::Kind::kVSpan;
+  if ((uses_x && !std::isfinite(s.x[i])) || (uses_y && !std::isfinite(s.y[i])) ||
+      (!s.z.empty() && !std::isfinite(s.z[i]))) {
+    return SampleState::kNonFinite;
+  }
+  if (log_y && uses_y && !(s.y[i] > 0.0)) return SampleState::kNonPositive;
+  return SampleState::kDrawn;
+}
+
+inline bool drawnSample(const Series& s, std::size_t i, bool log_y) {
+  return sampleState(s, i, log_y) == SampleState::kDrawn;
 }
 
 }  // namespace agtrack::plot_detail

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -108,6 +109,76 @@ TEST(PlotAxes, AppendsUnitToAxisLabels) {
   axes.setYLabel("heading");
   EXPECT_EQ(axes.xLabel(), "time [s]");
   EXPECT_EQ(axes.yLabel(), "heading");
+}
+
+TEST(PlotAxes, LogAxisRangesOverPositiveSamplesAndCountsTheOthers) {
+  Axes axes;
+  axes.setYScale(AxisScale::kLog);
+  EXPECT_TRUE(axes.logY());
+  axes.addLine({0, 1, 2, 3, 4}, {1e-6, 0.0, -2.0, kNaN, 1e-2});
+  axes.addHLine(0.0);  // a zero bound cannot be drawn on a log axis either
+  const Limits l = axes.limits();
+  EXPECT_GT(l.y_lo, 0.0);
+  EXPECT_LT(l.y_lo, 1e-6);
+  EXPECT_GT(l.y_hi, 1e-2);
+  EXPECT_LT(l.y_hi, 1e-1);  // padded by a fraction of the span in decades
+  EXPECT_EQ(axes.nonPositiveCount(), 3u);
+  EXPECT_EQ(axes.nonFiniteCount(), 1u);
+  EXPECT_FALSE(axes.empty());
+  axes.setYScale(AxisScale::kLinear);
+  EXPECT_EQ(axes.nonPositiveCount(), 0u);
+  EXPECT_LT(axes.limits().y_lo, -2.0);
+}
+
+TEST(PlotAxes, LogAxisWithOnlyNonPositiveDataIsEmpty) {
+  Axes axes;
+  axes.setYScale(AxisScale::kLog);
+  axes.addLine({0, 1}, {0.0, -1.0});
+  EXPECT_TRUE(axes.empty());
+  const Limits l = axes.limits();
+  EXPECT_EQ(std::tie(l.y_lo, l.y_hi), std::make_tuple(1.0, 10.0));
+}
+
+TEST(PlotAxes, LogAxisRejectsFixedLimitsThatIncludeZero) {
+  Axes axes;
+  axes.setYLimits(0.0, 1.0);
+  EXPECT_THROW(axes.setYScale(AxisScale::kLog), std::invalid_argument);
+  Axes log_axes;
+  log_axes.setYScale(AxisScale::kLog);
+  EXPECT_THROW(log_axes.setYLimits(-1.0, 1.0), std::invalid_argument);
+  EXPECT_NO_THROW(log_axes.setYLimits(1e-9, 1.0));
+}
+
+TEST(PlotAxes, LogScaleIsIgnoredInThreeDPanels) {
+  Axes axes;
+  axes.setYScale(AxisScale::kLog);
+  axes.set3dView(View3d{});
+  axes.addLine3d({0, 1}, {-1, 1}, {0, 1});
+  EXPECT_FALSE(axes.logY());
+  EXPECT_EQ(axes.nonPositiveCount(), 0u);
+}
+
+TEST(PlotAxes, SpanWidensXButNotYAndIsNoDataOfItsOwn) {
+  Axes axes;
+  axes.addVSpan(30.0, 30.0, colors::kLightGray, "steady state");  // a window of one instant
+  EXPECT_TRUE(axes.empty());
+  axes.addLine({0, 20}, {0, 1});
+  const Limits l = axes.limits();
+  EXPECT_GT(l.x_hi, 30.0);
+  EXPECT_LT(l.y_hi, 1.1);
+  EXPECT_THROW(axes.addVSpan(2.0, 1.0, colors::kGray), std::invalid_argument);
+  EXPECT_THROW(axes.addVSpan(kNaN, 1.0, colors::kGray), std::invalid_argument);
+  EXPECT_EQ(axes.series().front().kind, Series::Kind::kVSpan);
+}
+
+TEST(PlotAxes, WrappedLineKeepsItsPeriodAndRejectsABadOne) {
+  Axes axes;
+  axes.addWrappedLine({0, 1}, {3.1, -3.1}, 2 * M_PI, {}, "heading");
+  EXPECT_DOUBLE_EQ(axes.series().back().wrap_period, 2 * M_PI);
+  EXPECT_EQ(axes.series().back().label, "heading");
+  EXPECT_THROW(axes.addWrappedLine({0}, {0}, 0.0), std::invalid_argument);
+  EXPECT_THROW(axes.addWrappedLine({0}, {0}, kInf), std::invalid_argument);
+  EXPECT_THROW(axes.addWrappedLine({0, 1}, {0}, 1.0), std::invalid_argument);
 }
 
 TEST(PlotPalette, HasTenClearlyDistinctColoursAndWraps) {

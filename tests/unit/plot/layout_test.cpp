@@ -57,6 +57,38 @@ TEST(PlotLayout, TickLabelsNeitherOverlapNorLeaveTheCell) {
   }
 }
 
+TEST(PlotLayout, LogAxisLabelsKeepApartAndMinorTicksFallBetweenThem) {
+  const std::pair<double, double> ranges[] = {{1e-7, 0.4}, {1e-3, 0.2}, {2.1, 4.3}, {1e-300, 1}};
+  const cv::Rect cells[] = {{0, 0, 700, 300}, {0, 0, 240, 160}, {0, 0, 640, 900}};
+  for (const auto& [lo, hi] : ranges) {
+    for (const auto& cell : cells) {
+      SCOPED_TRACE(::testing::Message()
+                   << "y [" << lo << ", " << hi << "] cell " << cell.width << "x" << cell.height);
+      Axes axes;
+      axes.setYScale(AxisScale::kLog);
+      axes.setYLabel("|e|", "mm");
+      axes.addLine({0, 1}, {lo, hi});
+      const auto g = computeGeometry(axes, cell);
+      ASSERT_TRUE(g.log_y);
+      ASSERT_EQ(g.y_ticks.values.size(), g.y_ticks.labels.size());
+      ASSERT_GE(g.y_ticks.values.size(), 2u);
+      for (std::size_t i = 1; i < g.y_ticks.values.size(); ++i) {
+        const double gap =
+            g.toPixel(0, g.y_ticks.values[i - 1]).y - g.toPixel(0, g.y_ticks.values[i]).y;
+        EXPECT_GE(gap, plot_detail::digitHeight(kTickFont) + 4) << "labels overlap";
+      }
+      for (const double v : g.y_ticks.values) {
+        EXPECT_GE(v, g.limits.y_lo);
+        EXPECT_LE(v, g.limits.y_hi);
+      }
+      int widest = 0;
+      for (const auto& label : g.y_ticks.labels)
+        widest = std::max(widest, textSize(label, kTickFont).width);
+      EXPECT_GE(g.plot.x - cell.x, widest + plot_detail::kTickLength) << "y labels clipped";
+    }
+  }
+}
+
 TEST(PlotLayout, ShortAxesStillGetAtLeastTwoTicks) {
   Axes axes;
   axes.setXLabel("time", "s");
