@@ -204,7 +204,7 @@ void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& 
   if (write_plots) {
     const std::string label = fs::path(out_dir).lexically_normal().filename().string();
     RunTable table = runTableFromRecords(records, label.empty() ? "run" : label);
-    setLimitsFromIni(table, effective_ini);
+    setPlotSettingsFromIni(table, effective_ini);
     writeRunPlots({table}, (dir / "plots").string());
   }
   // metrics.json last: its presence marks a complete run.

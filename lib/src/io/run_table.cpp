@@ -31,6 +31,24 @@ bool parseCell(const std::string& text, double& value) {
   return end == text.c_str() + text.size() && !overflow;
 }
 
+std::optional<bool> parseBool(const std::string& text) {
+  if (text == "true" || text == "1") return true;
+  if (text == "false" || text == "0") return false;
+  return std::nullopt;
+}
+
+void applyPlotSetting(RunTable& table, const std::string& name, const std::string& text) {
+  double number = 0.0;
+  const bool is_number = parseCell(text, number);
+  if (is_number && name == "robot.v_max") table.v_max = number;
+  if (is_number && name == "robot.w_max") table.w_max = number;
+  if (is_number && name == "metrics.steady_state_start_s") table.steady_state_start_s = number;
+  if (is_number && name == "disturbance.frequency_scale") table.frequency_scale = number;
+  if (name == "disturbance.channel" && !text.empty()) table.disturbance_channel = text;
+  if (name == "observer.model" && !text.empty()) table.observer_model = text;
+  if (name == "observer.enabled" && parseBool(text)) table.observer_enabled = parseBool(text);
+}
+
 std::vector<std::string> splitCells(const std::string& line) {
   std::vector<std::string> cells;
   std::stringstream ss(line);
@@ -134,7 +152,7 @@ RunTable runTableFromRecords(const std::vector<StepRecord>& records, const std::
   return table;
 }
 
-void setLimitsFromIni(RunTable& table, const std::string& ini_text) {
+void setPlotSettingsFromIni(RunTable& table, const std::string& ini_text) {
   std::istringstream in(ini_text);
   std::string line, section;
   while (std::getline(in, line)) {
@@ -144,12 +162,9 @@ void setLimitsFromIni(RunTable& table, const std::string& ini_text) {
       continue;
     }
     const auto eq = text.find('=');
-    if (section != "robot" || eq == std::string::npos) continue;
-    const std::string key = trimBlanks(text.substr(0, eq));
-    double value = 0.0;
-    if (!parseCell(trimBlanks(text.substr(eq + 1)), value)) continue;
-    if (key == "v_max") table.v_max = value;
-    if (key == "w_max") table.w_max = value;
+    if (eq == std::string::npos) continue;
+    applyPlotSetting(table, section + "." + trimBlanks(text.substr(0, eq)),
+                     trimBlanks(text.substr(eq + 1)));
   }
 }
 
@@ -198,7 +213,7 @@ RunTable readRun(const std::string& dir_or_file) {
                     "' (expected a run folder, a .csv or a .rawlog)");
   }
   const fs::path ini = file.parent_path() / "config.ini";
-  if (fs::exists(ini, ec)) setLimitsFromIni(table, slurp(ini));
+  if (fs::exists(ini, ec)) setPlotSettingsFromIni(table, slurp(ini));
   return table;
 }
 

@@ -148,7 +148,7 @@ RunTable readRunRawlog(const std::string& path) {
   addStream(table, s.uav, {"x_r", "y_r", "theta_r", "z_uav"});
   addStream(table, s.odometry, {"x_odo", "y_odo", "theta_odo", "v", "w"});
   if (table.has("x") && table.has("x_r")) addErrors(table);
-  setLimitsFromIni(table, s.comment);
+  setPlotSettingsFromIni(table, s.comment);
   return table;
 }
 

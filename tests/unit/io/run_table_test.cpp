@@ -204,14 +204,45 @@ TEST(RunTable, CsvAcceptsUnderflowButRejectsOverflow) {
 
 TEST(RunTable, LimitsComeOnlyFromTheRobotSection) {
   RunTable table;
-  setLimitsFromIni(table,
-                   "[mpc]\nv_max = 5\n[robot]\nv_max      = 0.5  // |v| [m/s]\n"
-                   "w_max = 2\n[other]\nw_max = 9\n");
+  setPlotSettingsFromIni(table,
+                         "[mpc]\nv_max = 5\n[robot]\nv_max      = 0.5  // |v| [m/s]\n"
+                         "w_max = 2\n[other]\nw_max = 9\n");
   EXPECT_EQ(table.v_max, 0.5);
   EXPECT_EQ(table.w_max, 2.0);
   RunTable untouched;
-  setLimitsFromIni(untouched, "[robot]\nv_max = fast\n");
+  setPlotSettingsFromIni(untouched, "[robot]\nv_max = fast\n");
   EXPECT_TRUE(std::isnan(untouched.v_max));
+}
+
+TEST(RunTable, PlotSettingsComeFromTheirSectionsAndIgnoreMalformedValues) {
+  RunTable table;
+  setPlotSettingsFromIni(table,
+                         "[metrics]\nsteady_state_start_s = 30  // [s]\n"
+                         "[disturbance]\nchannel = error_state\nfrequency_scale = 1.05\n"
+                         "[observer]\nenabled = false\nmodel = own  // the observer's model\n"
+                         "[mpc]\nenabled = true\nmodel = polar\n");
+  EXPECT_EQ(table.steady_state_start_s, 30.0);
+  EXPECT_EQ(table.disturbance_channel, "error_state");
+  EXPECT_EQ(table.frequency_scale, 1.05);
+  ASSERT_TRUE(table.observer_enabled.has_value());
+  EXPECT_FALSE(*table.observer_enabled);
+  EXPECT_EQ(table.observer_model, "own");
+  RunTable untouched;
+  setPlotSettingsFromIni(untouched,
+                         "[metrics]\nsteady_state_start_s = soon\n[observer]\nenabled = maybe\n"
+                         "model =\n[disturbance]\nchannel =  // empty\n");
+  EXPECT_TRUE(std::isnan(untouched.steady_state_start_s));
+  EXPECT_FALSE(untouched.observer_enabled.has_value());
+  EXPECT_TRUE(untouched.observer_model.empty());
+  EXPECT_TRUE(untouched.disturbance_channel.empty());
+}
+
+TEST(RunTable, ReadRunTakesThePlotSettingsFromTheEffectiveConfig) {
+  const RunTable table = readRun(writtenRun().dir.string());
+  EXPECT_EQ(table.steady_state_start_s, 1.0);
+  EXPECT_EQ(table.disturbance_channel, "velocity");
+  ASSERT_TRUE(table.observer_enabled.has_value());
+  EXPECT_EQ(table.observer_model, "disturbance");
 }
 
 TEST(RunTable, RawlogRejectsATruncatedFileNamingTheEntry) {

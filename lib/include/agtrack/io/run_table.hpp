@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,17 @@ struct RunTable {
   std::string label;                      ///< legend name when runs are overlaid
   std::vector<std::string> columns;       ///< run.csv names (doc/columns.md)
   std::vector<std::vector<double>> data;  ///< column-major: data[c][row]
-  /// [robot] v_max / w_max of the run's effective config; NaN when not known.
-  double v_max = std::numeric_limits<double>::quiet_NaN();
-  double w_max = std::numeric_limits<double>::quiet_NaN();
+  // What the plots need from the run's effective config (setPlotSettingsFromIni); NaN, empty
+  // or unset when not known.
+  double v_max = std::numeric_limits<double>::quiet_NaN();  ///< [robot] v_max [m/s]
+  double w_max = std::numeric_limits<double>::quiet_NaN();  ///< [robot] w_max [rad/s]
+  /// [metrics] steady_state_start_s [s]
+  double steady_state_start_s = std::numeric_limits<double>::quiet_NaN();
+  std::string disturbance_channel;  ///< [disturbance] channel: velocity or error_state
+  /// [disturbance] frequency_scale: the plant's true frequencies over the configured blocks
+  double frequency_scale = std::numeric_limits<double>::quiet_NaN();
+  std::optional<bool> observer_enabled;  ///< [observer] enabled
+  std::string observer_model;            ///< [observer] model: disturbance or own
 
   bool has(const std::string& name) const;
   /// Throws std::runtime_error naming the run, the missing column and the columns present.
@@ -31,9 +40,11 @@ struct RunTable {
 /// The records as a table with exactly the run.csv columns (csvColumns()).
 RunTable runTableFromRecords(const std::vector<StepRecord>& records, const std::string& label);
 
-/// Reads v_max / w_max from the [robot] section of an ini text (an effective config or the
-/// rawlog comment) into `table`; keys that are absent or not plain numbers leave it unchanged.
-void setLimitsFromIni(RunTable& table, const std::string& ini_text);
+/// Reads the settings above from an ini text (an effective config or the rawlog comment) into
+/// `table`: [robot] v_max, w_max; [metrics] steady_state_start_s; [disturbance] channel,
+/// frequency_scale; [observer] enabled, model. Keys that are absent, or whose value is not of
+/// the expected form (a plain number, true/false), leave the field unchanged.
+void setPlotSettingsFromIni(RunTable& table, const std::string& ini_text);
 
 /// Strict run.csv reader: a header line, then rows with the header's cell count, every cell a
 /// number (nan/inf allowed, as run.csv writes them). Throws DataError naming file:line and the
@@ -44,12 +55,12 @@ RunTable readRunCsv(const std::string& path);
 /// Reads a run.rawlog written by agtrack: t, x, y, theta (AMR_GROUND_TRUTH), x_r, y_r, theta_r,
 /// z_uav (UAV_POSE), x_odo, y_odo, theta_odo, v, w (AMR_ODOMETRY and its velocities), whichever
 /// streams are present, plus e_long, e_lat, e_theta, e_pos derived from the two poses when both
-/// are. v_max / w_max come from the config comment. Throws DataError naming the file and entry
+/// are. The plot settings come from the config comment. Throws DataError naming the file and entry
 /// for unreadable entries and streams whose time stamps do not line up.
 RunTable readRunRawlog(const std::string& path);
 
 /// A run folder (its run.csv, else its run.rawlog) or a .csv / .rawlog file. A config.ini next
-/// to the data supplies v_max / w_max. Throws DataError when nothing readable is there.
+/// to the data supplies the plot settings. Throws DataError when nothing readable is there.
 RunTable readRun(const std::string& dir_or_file);
 
 }  // namespace agtrack
