@@ -15,6 +15,10 @@ constexpr double kDashOn = 9.0, kDashOff = 6.0;
 // Segments are clipped to the image grown by this margin, keeping thick line ends intact.
 constexpr double kClipMargin = 8.0;
 constexpr double kMinStepPx = 0.5;
+// A merged segment passes within this distance of every sample it stands for.
+constexpr double kMaxOffLinePx = 0.25;
+// Bounds the work per merged segment (a straight run of 1e5 samples costs O(n * this)).
+constexpr std::size_t kMaxMergedPoints = 48;
 
 cv::Point fixedPoint(cv::Point2d p) {
   return {static_cast<int>(std::lround(p.x * kShiftScale)),
@@ -53,6 +57,33 @@ void drawSegment(cv::Mat& img, cv::Point2d a, cv::Point2d b, const cv::Scalar& c
     return;
   }
   cv::line(img, fixedPoint(a), fixedPoint(b), color, thickness, cv::LINE_AA, kShift);
+}
+
+// Solid polyline: the stretches that need no clipping go to OpenCV as one polyline each, which
+// rounds each joint once instead of capping both ends of every segment (a third of the work of
+// an anti-aliased thick line).
+void drawSolid(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& color,
+               int thickness) {
+  std::vector<cv::Point> run;
+  const auto flush = [&] {
+    if (run.size() >= 2) cv::polylines(img, run, false, color, thickness, cv::LINE_AA, kShift);
+    run.clear();
+  };
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    cv::Point2d a = pts[i - 1], b = pts[i];
+    if (!clipSegment(a, b, -kClipMargin, -kClipMargin, img.cols + kClipMargin,
+                     img.rows + kClipMargin)) {
+      flush();
+      continue;
+    }
+    if (a != pts[i - 1] || run.empty()) {  // a new stretch: the first, or one entering here
+      flush();
+      run.push_back(fixedPoint(a));
+    }
+    run.push_back(fixedPoint(b));
+    if (b != pts[i]) flush();  // the line leaves the image here
+  }
+  flush();
 }
 
 struct Dash {
@@ -107,8 +138,39 @@ std::vector<cv::Point2d> aggregateColumns(const std::vector<cv::Point2d>& points
   return out;
 }
 
-// Drops samples closer than kMinStepPx to the last kept one: dense logs (1e5+ samples over a
-// few hundred pixels) would otherwise cost one anti-aliased segment each, for no visible change.
+// Distance of p from the segment a-b: from the line between them, or from the nearer end when p
+// lies beyond one (a spike that goes up and back down must not be cut to its base).
+double offSegment(cv::Point2d p, cv::Point2d a, cv::Point2d b) {
+  const cv::Point2d d = b - a;
+  const double length2 = d.dot(d);
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
+  const cv::Point2d nearest = a + t * d;
+  return std::hypot(p.x - nearest.x, p.y - nearest.y);
+}
+
+// Greedy simplification: one segment stands for a stretch of points as long as none of them is
+// more than kMaxOffLinePx from it, which anti-aliasing cannot show. A smooth curve sampled
+// every pixel then costs a few segments per wiggle instead of one per sample.
+std::vector<cv::Point2d> mergeCollinear(const std::vector<cv::Point2d>& points) {
+  if (points.size() < 3) return points;
+  std::vector<cv::Point2d> kept = {points.front()};
+  std::size_t anchor = 0;
+  for (std::size_t end = 2; end < points.size(); ++end) {
+    bool fits = end - anchor <= kMaxMergedPoints;
+    for (std::size_t k = anchor + 1; fits && k < end; ++k) {
+      fits = offSegment(points[k], points[anchor], points[end]) <= kMaxOffLinePx;
+    }
+    if (fits) continue;
+    anchor = end - 1;
+    kept.push_back(points[anchor]);
+  }
+  kept.push_back(points.back());
+  return kept;
+}
+
+// Drops samples closer than kMinStepPx to the last kept one and merges nearly collinear ones:
+// dense logs (1e5+ samples over a few hundred pixels) would otherwise cost one anti-aliased
+// segment each, for no visible change.
 std::vector<cv::Point2d> decimate(const std::vector<cv::Point2d>& raw, int width_px) {
   if (raw.size() < 3) return raw;
   const bool dense = raw.size() > 8 * static_cast<std::size_t>(width_px) && xMonotone(raw);
@@ -119,7 +181,7 @@ std::vector<cv::Point2d> decimate(const std::vector<cv::Point2d>& raw, int width
     if (d.x * d.x + d.y * d.y >= kMinStepPx * kMinStepPx) kept.push_back(points[i]);
   }
   kept.push_back(points.back());
-  return kept;
+  return mergeCollinear(kept);
 }
 
 }  // namespace
@@ -177,12 +239,12 @@ void drawPolyline(cv::Mat& img, const std::vector<cv::Point2d>& points, const Co
   const double scale = std::max(1.0, width / 2.0);
   const Dash dash{kDashOn * scale, kDashOff * scale};
   double phase = 0.0;  // distance walked into the current on+off period
+  if (!dashed) {
+    drawSolid(img, pts, c, thickness);
+    return;
+  }
   for (std::size_t i = 1; i < pts.size(); ++i) {
     const cv::Point2d a = pts[i - 1], b = pts[i];
-    if (!dashed) {
-      drawSegment(img, a, b, c, thickness);
-      continue;
-    }
     // Dash only the visible part, but keep the phase of the whole segment so the pattern
     // stays continuous however far outside the image the segment starts.
     cv::Point2d va = a, vb = b;

@@ -121,6 +121,32 @@ TEST(PlotFigureScales, LogAxisBreaksTheLineAtNonPositiveSamples) {
   EXPECT_EQ(probeBetween(img, l, 5.0, l.top, l.top + l.height), 0);
 }
 
+TEST(PlotFigureScales, SimplifiedLinesKeepEverySpikeTip) {
+  // 2.5 samples per pixel column: not dense enough for column aggregation, so the collinear
+  // merge alone decides what is drawn. Each spike goes straight up and back down at one x, so
+  // its three samples are collinear: the tip must still be drawn.
+  const int n = 1500;
+  std::vector<double> x = linspace(0, 1, n);
+  std::vector<double> y(n, 0.0);
+  std::vector<double> tips;
+  for (int i = 25; i < n - 25; i += 50) {
+    x[i - 1] = x[i + 1] = x[i];
+    y[i] = 1.0;
+    y[i + 1] = 0.1;  // back down, short of the base: base, tip and end are on one vertical
+    tips.push_back(x[i]);
+  }
+  Figure figure(1, 1, 800, 500);
+  figure.axes().addLine(x, y, {kProbe, 2.0, false});
+  figure.axes().setXLimits(0, 1);
+  figure.axes().setYLimits(-0.5, 1.5);
+  const cv::Mat img = render(figure, "spikes.png");
+  const PanelLayout l = figure.layout(0, 0);
+  const int tip_row = linearRow(l, 1.0);
+  for (const double tip : tips) {
+    EXPECT_GT(probeBetween(img, l, tip, tip_row - 2, tip_row + 3), 0) << "spike at " << tip;
+  }
+}
+
 TEST(PlotFigureScales, SpanIsShadedBehindTheDataOverItsXRangeOnly) {
   Figure figure(1, 1, 800, 500);
   figure.axes().addVSpan(4.0, 6.0, kSpan, "window");
