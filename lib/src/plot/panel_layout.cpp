@@ -105,13 +105,14 @@ bool labelsFit(const AxisTicks& t, double lo, double hi, int length_px, bool hor
   return smallestGapPx(t.values, lo, hi, length_px, log_axis) >= needed;
 }
 
-// About one tick per 110 px along x and 60 px along y, fewer where labels would collide; more
-// where the density rule would leave a single tick (short axes with 1-2-5 steps).
+// About one tick per 110 px along x and 60 px along y (36 px on a log axis, where a label per
+// decade is what the reader counts), fewer where labels would collide; more where the density
+// rule would leave a single tick (short axes with 1-2-5 steps).
 AxisTicks fitTicks(double lo, double hi, int length_px, bool horizontal, bool log_axis = false) {
   const auto ticks = [&](int max_ticks) {
     return log_axis ? logLabelTicks(lo, hi, max_ticks) : labelTicks(lo, hi, max_ticks);
   };
-  const int per_tick = horizontal ? 110 : 60;
+  const int per_tick = horizontal ? 110 : (log_axis ? 36 : 60);
   const int wanted = std::clamp(length_px / per_tick + 1, kMinTicks + 1, kMaxTicks);
   AxisTicks best = ticks(kMinTicks);
   for (int max_ticks = wanted; max_ticks >= kMinTicks; --max_ticks) {
