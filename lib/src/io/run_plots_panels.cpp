@@ -1,7 +1,6 @@
 #include "run_plots_panels.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "agtrack/plot/color.hpp"
 
@@ -11,78 +10,12 @@ namespace {
 constexpr Color kTargetColor{20, 20, 20};
 constexpr Color kBoundColor{110, 110, 110};
 constexpr Color kFallbackColor = colors::kRed;
-
-std::string fmt(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  return buffer;
-}
-
-bool hasAll(const RunTable& run, const std::vector<std::string>& names) {
-  for (const auto& n : names) {
-    if (!run.has(n)) return false;
-  }
-  return true;
-}
-
-std::string runName(const Runs& runs, size_t i) {
-  return runs[i].label.empty() ? "run " + std::to_string(i + 1) : runs[i].label;
-}
-
-// "what" for a single run, "what (label)" when runs are overlaid.
-std::string entry(const Runs& runs, size_t i, const std::string& what) {
-  return runs.size() == 1 ? what : what + " (" + runName(runs, i) + ")";
-}
-
-// Runs differ by colour; the first is solid so that it reads as the baseline when overlaid.
-LineStyle runStyle(size_t run, size_t color_index, double width = 2.0) {
-  LineStyle s;
-  s.color = paletteColor(color_index);
-  s.width = width;
-  s.dashed = run > 0;
-  return s;
-}
-
-LineStyle targetStyle() { return {kTargetColor, 1.6, true}; }
+constexpr double kTwoPi = 6.283185307179586;
 
 std::vector<double> scaled(const std::vector<double>& v, double factor) {
   std::vector<double> out(v);
   for (double& x : out) x *= factor;
   return out;
-}
-
-bool sameValues(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    const bool both_nan = std::isnan(a[i]) && std::isnan(b[i]);
-    if (!both_nan && !(std::abs(a[i] - b[i]) <= 1e-9 * (1.0 + std::abs(a[i])))) return false;
-  }
-  return true;
-}
-
-// A quantity every run shares (the target, the true disturbance) is drawn once, from the first
-// run that has it; a run whose copy differs gets its own thin line in its colour.
-void sharedLine(Axes& axes, const Runs& runs, const std::string& x_name, const std::string& name,
-                const std::string& label) {
-  const RunTable* base = nullptr;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    if (!hasAll(runs[i], {x_name, name})) continue;
-    if (!base) {
-      base = &runs[i];
-      axes.addLine(runs[i].col(x_name), runs[i].col(name), targetStyle(), label);
-    } else if (!sameValues(base->col(name), runs[i].col(name)) ||
-               !sameValues(base->col(x_name), runs[i].col(x_name))) {
-      axes.addLine(runs[i].col(x_name), runs[i].col(name), {paletteColor(i), 1.2, true},
-                   (label.empty() ? name : label) + " (" + runName(runs, i) + ")");
-    }
-  }
-}
-
-void timeAxes(Axes& axes, const std::string& title, const std::string& y_label,
-              const std::string& unit) {
-  axes.setTitle(title);
-  axes.setXLabel("time t", "s");
-  axes.setYLabel(y_label, unit);
 }
 
 std::vector<double> zeros(size_t n) { return std::vector<double>(n, 0.0); }
@@ -97,9 +30,11 @@ const char* sourceOf(const RunTable& run) { return run.has("v_cmd") ? " applied"
 
 }  // namespace
 
-bool anyHas(const Runs& runs, const std::vector<std::string>& names) {
+bool solverRan(const RunTable& run) { return anyNonZero(run, {"solve_time_s", "iterations"}); }
+
+bool anySolverRan(const Runs& runs) {
   for (const auto& run : runs) {
-    if (hasAll(run, names)) return true;
+    if (solverRan(run)) return true;
   }
   return false;
 }
@@ -116,9 +51,10 @@ void timeVsTarget(Axes& axes, const Runs& runs, const std::string& value, const 
 }
 
 void timeSeries(Axes& axes, const Runs& runs, const std::string& name, const std::string& title,
-                const std::string& y_label, const std::string& unit, double scale) {
+                const std::string& y_label, const std::string& unit, double scale,
+                bool (*include)(const RunTable&)) {
   for (size_t i = 0; i < runs.size(); ++i) {
-    if (!hasAll(runs[i], {"t", name})) continue;
+    if (!hasAll(runs[i], {"t", name}) || (include && !include(runs[i]))) continue;
     axes.addLine(runs[i].col("t"), scaled(runs[i].col(name), scale), runStyle(i, i),
                  runs.size() == 1 ? "" : runName(runs, i));
   }
@@ -127,7 +63,7 @@ void timeSeries(Axes& axes, const Runs& runs, const std::string& name, const std
 
 void timeSeriesMulti(Axes& axes, const Runs& runs, const std::vector<std::string>& names,
                      const std::vector<std::string>& targets, const std::string& title,
-                     const std::string& y_label) {
+                     const std::string& y_label, const std::string& unit) {
   const size_t n = runs.size();
   for (size_t j = 0; j < names.size(); ++j) {
     for (size_t i = 0; i < n; ++i) {
@@ -142,7 +78,31 @@ void timeSeriesMulti(Axes& axes, const Runs& runs, const std::vector<std::string
   for (size_t j = 0; j < targets.size(); ++j) {
     sharedLine(axes, runs, "t", targets[j], j == 0 ? target_label + " (target)" : "");
   }
-  timeAxes(axes, title, y_label, "");
+  timeAxes(axes, title, y_label, unit);
+}
+
+void positionErrorLog(Axes& axes, const Runs& runs) {
+  steadyStateWindow(axes, runs);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (!hasAll(runs[i], {"t", "e_pos"})) continue;
+    const double rms = steadyStateRms(runs[i], "e_pos");
+    const std::string rms_text =
+        std::isfinite(rms) ? "steady-state RMS " + fmt(rms * 1e3) + " mm" : std::string();
+    std::string label = runs.size() == 1 ? "|p - p_r|" : runName(runs, i);
+    if (!rms_text.empty()) label += runs.size() == 1 ? ", " + rms_text : " (" + rms_text + ")";
+    axes.addLine(runs[i].col("t"), scaled(runs[i].col("e_pos"), 1e3), runStyle(i, i), label);
+  }
+  axes.setYScale(AxisScale::kLog);
+  timeAxes(axes, "Position error |p - p_r| (log scale)", "|p - p_r|", "mm");
+}
+
+void headingError(Axes& axes, const Runs& runs) {
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (!hasAll(runs[i], {"t", "e_theta"})) continue;
+    axes.addWrappedLine(runs[i].col("t"), runs[i].col("e_theta"), kTwoPi, runStyle(i, i),
+                        runs.size() == 1 ? "" : runName(runs, i));
+  }
+  timeAxes(axes, "Heading error theta - theta_r", "e_theta", "rad");
 }
 
 void topView(Axes& axes, const Runs& runs) {
@@ -192,18 +152,19 @@ void flight3d(Axes& axes, const Runs& runs) {
   axes.setTitle("3-D view: UAV flight above the AMR ground path");
 }
 
-void command(Axes& axes, const Runs& runs, const std::string& name, const std::string& ff,
-             bool v_bound, const std::string& unit) {
+void command(Axes& axes, const Runs& runs, bool linear) {
+  const std::string name = linear ? "v" : "w", ff = linear ? "u_d_v" : "u_d_w";
+  const std::string unit = linear ? "m/s" : "rad/s";
   const size_t n = runs.size();
   std::vector<double> bounds_drawn;
   for (size_t i = 0; i < n; ++i) {
-    const double bound = v_bound ? runs[i].v_max : runs[i].w_max;
+    const double bound = linear ? runs[i].v_max : runs[i].w_max;
     if (!std::isfinite(bound) || !runs[i].has(name)) continue;
     bool seen = false;
     for (const double b : bounds_drawn) seen = seen || b == bound;
     if (seen) continue;
     const std::string label =
-        std::string("bound +/-") + (v_bound ? "v_max = " : "w_max = ") + fmt(bound) + " " + unit;
+        std::string("bound +/-") + (linear ? "v_max = " : "w_max = ") + fmt(bound) + " " + unit;
     axes.addHLine(bound, {kBoundColor, 1.5, true}, label);
     axes.addHLine(-bound, {kBoundColor, 1.5, true});
     bounds_drawn.push_back(bound);
@@ -213,33 +174,13 @@ void command(Axes& axes, const Runs& runs, const std::string& name, const std::s
       axes.addLine(runs[i].col("t"), runs[i].col(name), runStyle(i, i),
                    entry(runs, i, name + sourceOf(runs[i])));
     }
-    if (hasAll(runs[i], {"t", ff})) {
+    // Without the observer u_d is identically zero: a trace of it would only add clutter.
+    if (hasAll(runs[i], {"t", ff}) && observerRan(runs[i])) {
       axes.addLine(runs[i].col("t"), runs[i].col(ff), runStyle(i, n + i, 1.5),
                    entry(runs, i, ff + " feed-forward"));
     }
   }
-  timeAxes(axes, (v_bound ? "Linear velocity v" : "Angular velocity w"), name, unit);
-}
-
-void disturbance(Axes& axes, const Runs& runs) {
-  for (size_t i = 0; i < runs.size(); ++i) {
-    if (!hasAll(runs[i], {"t", "d_hat"})) continue;
-    axes.addLine(runs[i].col("t"), runs[i].col("d_hat"), runStyle(i, i),
-                 runs.size() == 1 ? "d_hat (observer)" : "d_hat (" + runName(runs, i) + ")");
-  }
-  sharedLine(axes, runs, "t", "d", "d (true)");
-  timeAxes(axes, "Disturbance d and its observer estimate d_hat", "d, d_hat", "");
-}
-
-void disturbanceError(Axes& axes, const Runs& runs) {
-  for (size_t i = 0; i < runs.size(); ++i) {
-    if (!hasAll(runs[i], {"t", "d", "d_hat"})) continue;
-    std::vector<double> diff(runs[i].col("d"));
-    const auto& d_hat = runs[i].col("d_hat");
-    for (size_t k = 0; k < diff.size(); ++k) diff[k] -= d_hat[k];
-    axes.addLine(runs[i].col("t"), diff, runStyle(i, i), runs.size() == 1 ? "" : runName(runs, i));
-  }
-  timeAxes(axes, "Estimation error d - d_hat", "d - d_hat", "");
+  timeAxes(axes, (linear ? "Linear velocity v" : "Angular velocity w"), name, unit);
 }
 
 void odometryDrift(Axes& axes, const Runs& runs) {
@@ -270,7 +211,7 @@ void solveTime(Axes& axes, const Runs& runs) {
                    entry(runs, i, "fallback (" + std::to_string(events.size()) + " steps)"));
   }
   for (size_t i = 0; i < runs.size(); ++i) {
-    if (!hasAll(runs[i], {"t", "solve_time_s"})) continue;
+    if (!hasAll(runs[i], {"t", "solve_time_s"}) || !solverRan(runs[i])) continue;
     axes.addLine(runs[i].col("t"), scaled(runs[i].col("solve_time_s"), 1e3), runStyle(i, i, 1.5),
                  entry(runs, i, "solve time"));
   }

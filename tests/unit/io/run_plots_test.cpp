@@ -2,43 +2,26 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
-#include <set>
 
-#include "../plot/plot_test_util.hpp"
-#include "agtrack/io/config.hpp"
-#include "agtrack/io/run_output.hpp"
 #include "agtrack/plot/color.hpp"
-#include "agtrack/sim/scenario.hpp"
+#include "unit/io/run_plots_test_util.hpp"
+#include "unit/plot/plot_test_util.hpp"
 
 namespace agtrack {
 namespace fs = std::filesystem;
 namespace {
 
+using run_plots_test::plotNamed;
+using run_plots_test::tables;
+using run_plots_test::withColumn;
+
 const std::vector<std::string> kAllPlots = {
     "x_over_time.png", "y_over_time.png", "tracking_errors.png", "top_view.png", "flight_3d.png",
     "commands.png",    "disturbance.png", "slack.png",           "solver.png",   "overview.png"};
-
-// A short simulated run written by the real writer; csv and rawlog are read back once.
-struct Tables {
-  RunTable csv, rawlog;
-};
-
-const Tables& tables() {
-  static const Tables kTables = [] {
-    Config c = Config::embeddedDefault();
-    c.set("simulation.duration_s=3");
-    c.set("metrics.steady_state_start_s=1");
-    const RunOutcome run = runScenario(c);
-    const fs::path dir = fs::temp_directory_path() / "agtrack_run_plots_test" / "with_do";
-    fs::remove_all(dir);
-    writeRunOutputs(dir.string(), run.records, run.metrics, c.effectiveIni(), true);
-    return Tables{readRun((dir / "run.csv").string()), readRun((dir / "run.rawlog").string())};
-  }();
-  return kTables;
-}
 
 std::vector<std::string> fileNames(const std::vector<std::string>& paths) {
   std::vector<std::string> names;
@@ -126,17 +109,39 @@ TEST(RunPlots, SurvivesNanSingleRowConstantAndEmptyTables) {
       syntheticTable(50, [](size_t, size_t) { return std::nan(""); }),
       syntheticTable(0, [](size_t, size_t) { return 0.0; }),
   };
+  // Tables without one finite non-zero value have no solver (no slack, no solver plot) and no
+  // disturbance or observer (no disturbance plot) to show.
+  std::vector<std::string> all_zero = kAllPlots;
+  for (const char* name : {"disturbance.png", "slack.png", "solver.png"}) {
+    all_zero.erase(std::find(all_zero.begin(), all_zero.end(), name));
+  }
   const fs::path root = plot_test::freshDir();
   for (size_t i = 0; i < cases.size(); ++i) {
     const fs::path dir = root / std::to_string(i);
     std::vector<std::string> paths;
     ASSERT_NO_THROW(paths = writeRunPlots({cases[i]}, dir.string())) << "case " << i;
-    EXPECT_EQ(fileNames(paths), kAllPlots) << "case " << i;
+    EXPECT_EQ(fileNames(paths), i >= 3 ? all_zero : kAllPlots) << "case " << i;
     for (const auto& p : paths) {
       const cv::Mat img = cv::imread(p);
       ASSERT_FALSE(img.empty()) << p;
       EXPECT_GE(img.cols, 1200);
       EXPECT_GE(img.rows, 800);
+    }
+  }
+}
+
+TEST(RunPlots, AFileThatCannotBeWrittenIsNamedAndTheOthersAreStillWritten) {
+  const fs::path dir = plot_test::freshDir();
+  fs::create_directories(dir / "overview.png" / "occupied");  // a folder where a PNG should go
+  try {
+    writeRunPlots({tables().csv}, dir.string());
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("overview.png"), std::string::npos) << e.what();
+  }
+  for (const auto& name : kAllPlots) {
+    if (name != "overview.png") {
+      EXPECT_TRUE(fs::is_regular_file(dir / name)) << name;
     }
   }
 }
@@ -147,21 +152,6 @@ TEST(RunPlots, ThrowsForNoRunsAndSkipsEverythingWithoutColumns) {
   RunTable only_time;
   only_time.addColumn("t", {0.0, 0.02});
   EXPECT_TRUE(writeRunPlots({only_time}, dir.string()).empty());
-}
-
-const Figure& plotNamed(const std::vector<RunPlot>& plots, const std::string& file) {
-  for (const auto& p : plots) {
-    if (p.file == file) return p.figure;
-  }
-  throw std::runtime_error("no plot " + file);
-}
-
-RunTable withColumn(RunTable table, const std::string& name,
-                    const std::function<void(std::vector<double>&)>& edit) {
-  for (size_t c = 0; c < table.columns.size(); ++c) {
-    if (table.columns[c] == name) edit(table.data[c]);
-  }
-  return table;
 }
 
 TEST(RunPlots, OverlayDrawsTheFirstRunSolidAndLaterRunsDashedUnderTheirLabels) {
@@ -202,26 +192,6 @@ TEST(RunPlots, TopViewHasEqualAspectAndStartMarkers) {
   EXPECT_EQ(markers, 2);
 }
 
-TEST(RunPlots, CommandsShowTheVelocityBoundsOfTheConfig) {
-  const auto plots = buildRunPlots({tables().csv});
-  const Figure& f = plotNamed(plots, "commands.png");
-  std::vector<double> v_lines, w_lines;
-  for (const auto& s : f.axes(0, 0).series()) {
-    if (s.kind == Series::Kind::kHLine) v_lines.push_back(s.y[0]);
-  }
-  for (const auto& s : f.axes(1, 0).series()) {
-    if (s.kind == Series::Kind::kHLine) w_lines.push_back(s.y[0]);
-  }
-  EXPECT_EQ(v_lines, (std::vector<double>{0.7, -0.7}));
-  EXPECT_EQ(w_lines, (std::vector<double>{3.14159, -3.14159}));
-  RunTable unknown = tables().csv;
-  unknown.v_max = unknown.w_max = std::nan("");
-  const auto unknown_plots = buildRunPlots({unknown});
-  for (const auto& s : plotNamed(unknown_plots, "commands.png").axes().series()) {
-    EXPECT_NE(s.kind, Series::Kind::kHLine);
-  }
-}
-
 TEST(RunPlots, SolverPlotMarksFallbacksAndTheControlPeriod) {
   const RunTable run = withColumn(tables().csv, "fallback", [](std::vector<double>& v) {
     v[10] = 1.0;
@@ -243,18 +213,6 @@ TEST(RunPlots, SolverPlotMarksFallbacksAndTheControlPeriod) {
   }
   EXPECT_TRUE(found_events);
   EXPECT_TRUE(found_period);
-}
-
-TEST(RunPlots, OverviewIsAThreeByTwoSheetOfAtLeast1800By1200) {
-  const auto plots = buildRunPlots({tables().csv});
-  const Figure& f = plotNamed(plots, "overview.png");
-  EXPECT_EQ(f.rows(), 3);
-  EXPECT_EQ(f.cols(), 2);
-  EXPECT_GE(f.width(), 1800);
-  EXPECT_GE(f.height(), 1200);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 2; ++c) EXPECT_FALSE(f.axes(r, c).empty()) << r << "," << c;
-  }
 }
 
 }  // namespace
