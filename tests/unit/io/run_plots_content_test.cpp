@@ -15,6 +15,7 @@ namespace {
 
 using run_plots_test::hasPlot;
 using run_plots_test::labels;
+using run_plots_test::noObserverRun;
 using run_plots_test::plotNamed;
 using run_plots_test::tables;
 using run_plots_test::withColumn;
@@ -67,7 +68,7 @@ TEST(RunPlotsContent, NoSteadyStateWindowWhenItsStartIsUnknown) {
 }
 
 TEST(RunPlotsContent, EveryTimeAxisAndValueAxisHasAUnit) {
-  for (const RunTable& run : {tables().csv, tables().no_do}) {
+  for (const RunTable& run : {tables().csv, noObserverRun()}) {
     for (const auto& plot : buildRunPlots({run})) {
       const Figure& f = plot.figure;
       for (int r = 0; r < f.rows(); ++r) {
@@ -122,7 +123,7 @@ TEST(RunPlotsContent, CommandsShowTheVelocityBoundsOfTheConfig) {
 }
 
 TEST(RunPlotsContent, RunsWithoutTheObserverDrawNoEstimateAndNoFeedForward) {
-  const RunTable& run = tables().no_do;
+  const RunTable& run = noObserverRun();
   ASSERT_TRUE(run.observer_enabled.has_value());  // read from its config.ini
   const auto plots = buildRunPlots({run});
   for (const int row : {0, 1}) {
@@ -145,18 +146,18 @@ TEST(RunPlotsContent, RunsWithoutTheObserverDrawNoEstimateAndNoFeedForward) {
 }
 
 TEST(RunPlotsContent, NoDisturbancePlotWithoutADisturbanceOrAnObserver) {
-  RunTable calm = tables().no_do;
+  RunTable calm = noObserverRun();
   for (const char* name : {"dist_v", "dist_w"}) {
     calm = withColumn(calm, name, [](std::vector<double>& v) { v.assign(v.size(), 0.0); });
   }
   const auto plots = buildRunPlots({calm});
   EXPECT_FALSE(hasPlot(plots, "disturbance.png"));
   EXPECT_EQ(plotNamed(plots, "overview.png").axes(3, 0).title(), "Odometry drift |p_odo - p|");
-  EXPECT_TRUE(hasPlot(buildRunPlots({tables().no_do}), "disturbance.png"));
+  EXPECT_TRUE(hasPlot(buildRunPlots({noObserverRun()}), "disturbance.png"));
 }
 
 TEST(RunPlotsContent, ObserverDetectionWithoutAConfigUsesTheTable) {
-  RunTable run = tables().no_do;
+  RunTable run = noObserverRun();
   run.observer_enabled.reset();  // e.g. a run.csv without its config.ini
   EXPECT_FALSE(anyLabelContains(plotNamed(buildRunPlots({run}), "commands.png").axes(0, 0), "u_d"));
   RunTable with_do = tables().csv;
@@ -166,7 +167,7 @@ TEST(RunPlotsContent, ObserverDetectionWithoutAConfigUsesTheTable) {
 }
 
 TEST(RunPlotsContent, OverlayOfTheObserverAndNoObserverRunsDrawsOneEstimate) {
-  const auto plots = buildRunPlots({tables().csv, tables().no_do});
+  const auto plots = buildRunPlots({tables().csv, noObserverRun()});
   const Axes& axes = plotNamed(plots, "disturbance.png").axes(0, 0);
   EXPECT_EQ(labels(axes), (std::vector<std::string>{"dist_hat_v (with_do)", "dist_v (true)"}));
 }
@@ -249,7 +250,7 @@ TEST(RunPlotsContent, LegendsNameVariantsByTheirMethod) {
   for (const std::string other : {"default", "with_do", "do", "mpc_fast", "polar", "", "mpc__do"}) {
     EXPECT_EQ(runDisplayName(other), other);
   }
-  RunTable a = tables().csv, b = tables().no_do;
+  RunTable a = tables().csv, b = noObserverRun();
   a.label = "mpc_do";
   b.label = "mpc";
   const auto plots = buildRunPlots({a, b});

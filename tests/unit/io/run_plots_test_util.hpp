@@ -16,33 +16,40 @@ namespace agtrack::run_plots_test {
 
 struct Tables {
   RunTable csv, rawlog;  ///< default scenario (MPC + DO), 3 s, steady state from 1 s
-  RunTable no_do;        ///< the same without the observer, from its run.csv and config.ini
   Metrics metrics;       ///< of `csv`
 };
 
-inline const Tables& tables() {
+/// The default scenario shortened to 3 s, steady state from 1 s, written into `folder` and read
+/// back from its run.csv and (when written) run.rawlog.
+inline RunTable writtenRun(const std::string& folder, bool observer, RunTable* rawlog = nullptr,
+                           Metrics* metrics = nullptr) {
   static const test::ScratchDir kScratch("agtrack_run_plots_test_");
+  Config c = Config::embeddedDefault();
+  c.set("simulation.duration_s=3");
+  c.set("metrics.steady_state_start_s=1");
+  c.set(std::string("observer.enabled=") + (observer ? "true" : "false"));
+  const RunOutcome run = runScenario(c);
+  const auto dir = kScratch.fresh(folder);
+  writeRunOutputs(dir.string(), run.records, run.metrics, c.effectiveIni(), rawlog != nullptr);
+  if (rawlog) *rawlog = readRun((dir / "run.rawlog").string());
+  if (metrics) *metrics = run.metrics;
+  return readRun((dir / "run.csv").string());
+}
+
+/// With the observer (folder with_do), once per test process.
+inline const Tables& tables() {
   static const Tables kTables = [] {
     Tables t;
-    for (const bool observer : {true, false}) {
-      Config c = Config::embeddedDefault();
-      c.set("simulation.duration_s=3");
-      c.set("metrics.steady_state_start_s=1");
-      c.set(std::string("observer.enabled=") + (observer ? "true" : "false"));
-      const RunOutcome run = runScenario(c);
-      const auto dir = kScratch.fresh(observer ? "with_do" : "without_do");
-      writeRunOutputs(dir.string(), run.records, run.metrics, c.effectiveIni(), observer);
-      if (observer) {
-        t.csv = readRun((dir / "run.csv").string());
-        t.rawlog = readRun((dir / "run.rawlog").string());
-        t.metrics = run.metrics;
-      } else {
-        t.no_do = readRun((dir / "run.csv").string());
-      }
-    }
+    t.csv = writtenRun("with_do", true, &t.rawlog, &t.metrics);
     return t;
   }();
   return kTables;
+}
+
+/// The same run without the observer (folder without_do), once per test process.
+inline const RunTable& noObserverRun() {
+  static const RunTable kRun = writtenRun("without_do", false);
+  return kRun;
 }
 
 inline const Figure& plotNamed(const std::vector<RunPlot>& plots, const std::string& file) {
