@@ -1,6 +1,6 @@
 #pragma once
 // A figure: a rows x cols grid of Axes with an optional overall title, saved as PNG.
-// An overview sheet (e.g. the 3 x 2 most important plots of a run) is just a Figure(3, 2).
+// An overview sheet (e.g. the 4 x 2 most important plots of a run) is just a Figure(4, 2).
 
 #include <string>
 #include <vector>
