@@ -71,8 +71,15 @@ TEST(ControllerWall, ScrambledPlantTruthLeavesTheControllerUnchanged) {
 
 double ssError(const Config& c) { return runScenario(c).metrics.get("rms_position_error_m_ss"); }
 
+// The default scenario with the coping switches and a fast bias mode (the "MPC+DO coping"
+// controller of config/studies/observer_robustness.ini); observer.model = disturbance: the
+// observer keeps the paper's six blocks.
 Config withTruth(std::initializer_list<const char*> truth) {
-  Config c = Config::embeddedDefault();  // observer.model = disturbance: the paper's six blocks
+  Config c = Config::embeddedDefault();
+  for (const char* b : {"observer.measurement_std=1e-3", "observer.bias_state=true",
+                        "observer.bias_process_std=3e-2", "observer.adapt_frequency=true"}) {
+    c.set(b);
+  }
   for (const char* t : truth) c.set(t);
   return c;
 }
@@ -110,10 +117,10 @@ TEST(ObserverRobustness, BiasAndStepAreRejected) {
   EXPECT_GE(ms / es, 50.0);
 }
 
-TEST(ObserverRobustness, NominalDefaultStaysBelowTenMicrometres) {
-  const double e = ssError(Config::embeddedDefault());
+TEST(ObserverRobustness, NominalDefaultStaysBelowTenMicrometresWithTheSwitchesOn) {
+  EXPECT_LE(ssError(withTruth({})), 1e-5);  // measured 0.0037 mm
   ASSERT_TRUE(Config::embeddedDefault().getBool("observer", "bias_state"));
-  EXPECT_LE(e, 1e-5);  // measured 0.0037 mm
+  EXPECT_LE(ssError(Config::embeddedDefault()), 1e-5);  // as shipped: measured 0.0036 mm
 }
 
 TEST(PlannedFeedforward, PaperConfigWithTheObserverIsNoWorseThanWithout) {
@@ -153,6 +160,120 @@ TEST(PlannedFeedforward, RobustConfigTracksWithItsOwnModel) {
   EXPECT_GE(alone / with, 10.0);                                          // measured 29x
   EXPECT_NEAR(run.metrics.get("frequency_scale_hat_final"), 1.03, 3e-3);  // measured 1.0291
   EXPECT_EQ(run.metrics.get("fallback_steps"), 0.0);
+}
+
+}  // namespace
+}  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(PoseEstimator, CovarianceMatchesItsEmpiricalErrorOnASeededRun) {
+  // A world the filter is told exactly: slip of 2 mm/sqrt(s) (per step 2 mm sqrt(T)) and 5 mm
+  // of pose noise; no disturbance, so its motion model (the commands) is right.
+  Config c = Config::embeddedDefault();
+  for (const char* s :
+       {"disturbance.enabled=false", "observer.enabled=false", "robot.odometry_noise=true",
+        "robot.noise_xy_std_m_per_sqrt_s=0.002", "robot.noise_phi_std_rad_per_sqrt_s=0.002",
+        "disturbance.pose_noise_xy_m=0.005", "disturbance.pose_noise_theta_rad=0.005",
+        "estimator.type=kalman", "estimator.position_std_m=0.005",
+        "estimator.heading_std_rad=0.005", "estimator.process_position_std_m=2.828e-4",
+        "estimator.process_heading_std_rad=2.828e-4"}) {
+    c.set(s);
+  }
+  const RunOutcome run = runScenario(c);
+  double predicted = 0.0, empirical = 0.0, raw = 0.0;
+  int n = 0;
+  for (const auto& r : run.records) {
+    if (r.t < 5.0) continue;  // the filter's own transient
+    predicted += std::pow(r.diagnostics.pose_estimate_std.head<2>().norm(), 2);
+    empirical += (r.diagnostics.pose_estimate - r.pose).head<2>().squaredNorm();
+    raw += (r.measured - r.pose).head<2>().squaredNorm();
+    ++n;
+  }
+  const double ratio = std::sqrt(empirical / predicted);
+  std::printf("pose filter: predicted %.3f mm, empirical %.3f mm (ratio %.3f), raw %.3f mm\n",
+              std::sqrt(predicted / n) * 1e3, std::sqrt(empirical / n) * 1e3, ratio,
+              std::sqrt(raw / n) * 1e3);
+  EXPECT_NEAR(ratio, 1.0, 0.2);
+  EXPECT_LT(empirical, 0.5 * raw);  // it filters
+}
+
+}  // namespace
+}  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+Config withActuator(double lag, double delay, bool told) {
+  Config c = Config::embeddedDefault();
+  c.set("robot.lag_tau_s=" + std::to_string(lag));
+  c.set("robot.delay_s=" + std::to_string(delay));
+  if (told) {
+    c.set("controller.assumed_lag_tau_s=" + std::to_string(lag));
+    c.set("controller.assumed_delay_s=" + std::to_string(delay));
+  }
+  return c;
+}
+
+TEST(ActuatorRobustness, ToldLagAndDelayAreCompensated) {
+  const Config told = withActuator(0.05, 0.04, true);
+  const double with = ssError(told), alone = ssError(mpcAlone(withActuator(0.05, 0.04, false)));
+  Config kanayama = withActuator(0.2, 0.0, true);
+  kanayama.set("controller.type=kanayama");
+  const double lag200 = ssError(withActuator(0.2, 0.0, true)), k200 = ssError(kanayama);
+  std::printf(
+      "told lag 50 + delay 40 ms: MPC+DO %.4f mm, MPC %.3f mm; lag 200 ms: %.4f mm, "
+      "Kanayama+DO %.4f mm\n",
+      with * 1e3, alone * 1e3, lag200 * 1e3, k200 * 1e3);
+  // Measured: 0.0073 mm, 2.78 mm (382x); 0.0167 mm against 0.0685 mm.
+  EXPECT_LE(with, 5e-5);
+  EXPECT_GE(alone / with, 20.0);
+  EXPECT_LT(lag200, 6e-5);
+  EXPECT_LT(lag200, k200);
+}
+
+TEST(ActuatorRobustness, UntoldLagAndDelayDoNotStartALimitCycle) {
+  const RunOutcome untold = runScenario(withActuator(0.05, 0.04, false));
+  const RunOutcome nominal = runScenario(Config::embeddedDefault());
+  const double alone = ssError(mpcAlone(withActuator(0.05, 0.04, false)));
+  const double with = untold.metrics.get("rms_position_error_m_ss");
+  const double spread = untold.metrics.get("std_v_ss") / nominal.metrics.get("std_v_ss");
+  std::printf("untold lag 50 + delay 40 ms: MPC+DO %.4f mm, MPC %.3f mm, std v ratio %.3f\n",
+              with * 1e3, alone * 1e3, spread);
+  // Measured: 0.132 mm against 2.78 mm; std of v 1.0003 x the nominal run's.
+  EXPECT_LE(with, alone);
+  EXPECT_LT(with, 5e-4);
+  EXPECT_LT(spread, 1.2);
+  EXPECT_GT(spread, 0.8);
+}
+
+TEST(ActuatorRobustness, FilteredPoseNoiseKeepsTheSolverEffortBounded) {
+  Config noisy = Config::embeddedDefault();
+  noisy.set("simulation.duration_s=20");  // the solver's effort: 1000 steps are plenty
+  noisy.set("metrics.steady_state_start_s=10");
+  for (const char* s : {"disturbance.pose_noise_xy_m=0.01", "disturbance.pose_noise_theta_rad=0.01",
+                        "estimator.type=kalman", "estimator.position_std_m=0.01",
+                        "estimator.heading_std_rad=0.01"}) {
+    noisy.set(s);
+  }
+  const RunOutcome run = runScenario(noisy);
+  Config quiet = Config::embeddedDefault();
+  quiet.set("simulation.duration_s=20");
+  quiet.set("metrics.steady_state_start_s=10");
+  const double clean = runScenario(quiet).metrics.get("evaluations_median");
+  const double median = run.metrics.get("evaluations_median");
+  Config raw = noisy;
+  raw.set("estimator.type=none");
+  const double unfiltered = runScenario(raw).metrics.get("evaluations_median");
+  std::printf(
+      "pose noise 1 cm: median evaluations %.0f (noise-free %.0f, unfiltered %.0f), "
+      "MPC+DO %.3f mm\n",
+      median, clean, unfiltered, run.metrics.get("rms_position_error_m_ss") * 1e3);
+  // Measured over 20 s: 5 against 4 noise-free and 61 unfiltered; 2.2 mm steady state (10-20 s).
+  EXPECT_LE(median, 2.0 * clean);
+  EXPECT_GT(unfiltered, 5.0 * median);
+  EXPECT_LT(run.metrics.get("rms_position_error_m_ss"), 7e-3);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ HybridController::HybridController(std::unique_ptr<Controller> feedback,
       period_(period_s),
       net_(options.actuator, period_s),
       sent_(options.actuator, period_s) {
+  if (options_.estimate_pose) estimator_.emplace(options_.estimator);
   const bool polar = options_.model == ObserverModel::kPolar;
   if (!polar && options_.channel == DisturbanceChannel::kErrorState && observer_) {
     throw std::invalid_argument(
@@ -114,7 +115,15 @@ Twist2 HybridController::compute(const ControlContext& ctx, ControlDiagnostics& 
     diag.d_hat = observer_->estimate();  // predicted d(k) from the update at k-1
     recordObserver(diag);
   }
-  ControlContext acting = whenTheCommandActs(ctx);
+  ControlContext filtered = ctx;
+  if (estimator_) {
+    if (!estimator_->initialized()) estimator_->initialize(ctx.pose);
+    filtered.pose = estimator_->pose();
+    diag.pose_estimate_std = estimator_->covariance().diagonal().cwiseSqrt();
+  }
+  pose_now_ = filtered.pose;
+  diag.pose_estimate = pose_now_;
+  ControlContext acting = whenTheCommandActs(filtered);
   if (observer_ && options_.feedforward == FeedforwardMode::kPlanned) {
     planForecast();
     acting.forecast = &forecast_;
@@ -135,9 +144,15 @@ Twist2 HybridController::compute(const ControlContext& ctx, ControlDiagnostics& 
 void HybridController::observe(const ControlContext& ctx, const Twist2& applied,
                                const Pose2& next_pose, const ReferenceSample& next_reference) {
   feedback_->observe(ctx, applied, next_pose, next_reference);
-  if (observer_) updateObserver(ctx, applied, next_pose, next_reference);
   const bool velocity = options_.channel == DisturbanceChannel::kVelocity;
-  net_.advance(velocity ? Twist2(applied + delta_sent_) : applied);
+  const Twist2 net = velocity ? Twist2(applied + delta_sent_) : applied;
+  if (estimator_) {
+    Eigen::Matrix3d A;
+    estimator_->predict(net_.oneStep(pose_now_, net, nullptr, &A), A);
+    estimator_->correct(next_pose);
+  }
+  if (observer_) updateObserver(ctx, applied, next_pose, next_reference);
+  net_.advance(net);
   sent_.advance(applied);
 }
 

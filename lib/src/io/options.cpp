@@ -31,6 +31,7 @@ const std::vector<std::pair<std::string, std::string>>& sections() {
       {"mpc", "Model predictive controller with relaxing factor (paper eqs. 22-31), NLopt"},
       {"disturbance", "Multi-harmonic external disturbance (paper eq. 14) and measurement noise"},
       {"observer", "Multiple-harmonics disturbance observer (eqs. 15-19) and feed-forward"},
+      {"estimator", "Pose filter between the measured pose and the controller (its beliefs)"},
       {"metrics", "Tracking metrics written to metrics.json"},
       {"output", "What a run writes besides run.csv, metrics.json and config.ini"},
   };

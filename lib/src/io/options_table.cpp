@@ -201,7 +201,9 @@ void addMpcCost(std::vector<OptionDef>& t) {
                      {"full", "constant_twist"}));
   t.push_back(mat("mpc", "v", "[10 0 0; 0 10 0; 0 0 0.1]",
                   "V of eq. 22 on [e_long e_lat e_theta] (polar: [e theta_e -])", 3, 3));
-  t.push_back(number("mpc", "terminal_factor", "10", "multiplies V at the last step", 0));
+  t.push_back(number("mpc", "terminal_factor", "10",
+                     "multiplies the position part of V at the last step (not the heading)", 0,
+                     1e4));
   t.push_back(mat("mpc", "y", "[0.1 0; 0 0.1]", "Y of eq. 22 on the input increments du", 2, 2));
   t.push_back(mat("mpc", "w", "[1 0; 0 1]", "W of eq. 22 on the relaxing factor gamma", 2, 2));
 }
@@ -304,7 +306,7 @@ void addDisturbance(std::vector<OptionDef>& t) {
 void addObserverCoping(std::vector<OptionDef>& t) {
   t.push_back(boolean("observer", "bias_state", "false",
                       "an integrating mode per channel: rejects biases and steps (kalman gain)"));
-  t.push_back(number("observer", "bias_process_std", "3e-2",
+  t.push_back(number("observer", "bias_process_std", "3e-3",
                      "per-step random walk of the bias mode [m/s, rad/s per step]: how fast it "
                      "follows slow unmodelled terms",
                      0, 1));
@@ -437,6 +439,26 @@ void addController(std::vector<OptionDef>& t) {
   t.push_back(number("kanayama", "ktheta", "6", "heading gain [1/m]", 0));
 }
 
+void addEstimator(std::vector<OptionDef>& t) {
+  t.push_back(choice("estimator", "type", "none",
+                     "pose filter before the controller and the observer: none or kalman (an "
+                     "extended Kalman filter on the unicycle, driven by the believed commands)",
+                     {"none", "kalman"}));
+  t.push_back(positive("estimator", "position_std_m", "0.005",
+                       "believed std. deviation of the measured x and y [m]"));
+  t.back().max = 1;
+  t.push_back(positive("estimator", "heading_std_rad", "0.005",
+                       "believed std. deviation of the measured heading [rad]"));
+  t.back().max = 1;
+  t.push_back(positive("estimator", "process_position_std_m", "2e-4",
+                       "believed per-step std. deviation of unpredicted motion (slip, disturbance "
+                       "estimate error) [m per step]"));
+  t.back().max = 1;
+  t.push_back(positive("estimator", "process_heading_std_rad", "2e-4",
+                       "believed per-step std. deviation of unpredicted turning [rad per step]"));
+  t.back().max = 1;
+}
+
 void addOutputs(std::vector<OptionDef>& t) {
   t.push_back(number("metrics", "steady_state_start_s", "30",
                      "start of the steady-state window for the *_ss metrics [s]", 0));
@@ -464,6 +486,7 @@ std::vector<OptionDef> buildOptionTable() {
   addMpcSolver(t);
   addDisturbance(t);
   addObserver(t);
+  addEstimator(t);
   addOutputs(t);
   return t;
 }

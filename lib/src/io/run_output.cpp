@@ -100,6 +100,13 @@ std::vector<CsvColumn> buildColumns() {
           [](R r) { return r.diagnostics.frequency_scale; }),
       col("ff_planned", "1 when u_d was planned inside the MPC (mpc.feedforward = planned)",
           [](R r) { return r.diagnostics.feedforward_planned; }),
+      col("x_est", "x the controller used (the pose filter's estimate, else x_meas) [m]",
+          [](R r) { return r.diagnostics.pose_estimate(0); }),
+      col("y_est", "y the controller used [m]", [](R r) { return r.diagnostics.pose_estimate(1); }),
+      col("theta_est", "heading the controller used [rad]",
+          [](R r) { return r.diagnostics.pose_estimate(2); }),
+      col("pos_std_est", "the pose filter's position std. deviation sqrt(Pxx + Pyy) [m] (0: none)",
+          [](R r) { return r.diagnostics.pose_estimate_std.head<2>().norm(); }),
   };
 }
 

@@ -40,15 +40,14 @@ void ActuatorPredictor::predict(const Pose2& pose, Pose2& pose_out, Twist2& velo
   const int d = static_cast<int>(line_.size());
   for (int i = 0; i < d; ++i) {
     const Twist2& c = line_[static_cast<size_t>((head_ + i) % d)];
-    pose_out = unicycleStep(pose_out, lag_.mean(c, velocity_out), period_, Integration::kEuler);
+    pose_out = unicycleStep(pose_out, lag_.mean(c, velocity_out), period_, Integration::kExactArc);
     velocity_out = lag_.next(c, velocity_out);
   }
 }
 
 Pose2 ActuatorPredictor::oneStep(const Pose2& pose, const Twist2& sent,
-                                 Eigen::Matrix<double, 3, 2>* B) const {
-  return unicycleStep(pose, lag_.mean(inEffect(sent), nu_), period_, Integration::kEuler, nullptr,
-                      B);
+                                 Eigen::Matrix<double, 3, 2>* B, Eigen::Matrix3d* A) const {
+  return unicycleStep(pose, lag_.mean(inEffect(sent), nu_), period_, Integration::kEuler, A, B);
 }
 
 void ActuatorPredictor::advance(const Twist2& sent) {

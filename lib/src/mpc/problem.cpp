@@ -20,6 +20,12 @@ MpcProblem::MpcProblem(const MpcOptions& options, double control_period_s)
       lag_(options.lag_tau_s, options.predictionPeriod(control_period_s)) {
   options.validate(control_period_s);
   Vs_ = options.V.topLeftCorner(s_, s_);
+  // The terminal weight amplifies the position error only (S V S, S = diag(sqrt(f), sqrt(f), 1)
+  // for the unicycle, diag(sqrt(f), 1) for polar): an amplified heading weight at the last step
+  // holds the heading on the reference where a lateral error needs it turned.
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(s_);
+  scale.head(s_ - 1).setConstant(std::sqrt(options.terminal_factor));
+  Vt_ = scale.asDiagonal() * Vs_ * scale.asDiagonal();
   feed_forward_.setZero(2, n_);
   ref_poses_.setZero(3, n_);
   offset_.setZero(2, n_);
@@ -168,10 +174,7 @@ void MpcProblem::rollout(const Eigen::Matrix2Xd& U, bool jacobians) {
 
 double MpcProblem::trackingCost(Eigen::Matrix2Xd* gU) {
   double f = 0.0;
-  for (int j = 0; j < n_; ++j) {
-    const double w = j == n_ - 1 ? options_.terminal_factor : 1.0;
-    f += w * states_.col(j).dot(Vs_ * states_.col(j));
-  }
+  for (int j = 0; j < n_; ++j) f += states_.col(j).dot(weight(j) * states_.col(j));
   if (!gU) return f;
   // Adjoint (backward) recursion: O(n). lambda = dJ / d(state after step j).
   if (unicycle_) {
@@ -180,8 +183,7 @@ double MpcProblem::trackingCost(Eigen::Matrix2Xd* gU) {
     Twist2 mu = Twist2::Zero();
     for (int j = n_ - 1; j >= 0; --j) {
       const auto k = static_cast<size_t>(j);
-      const double w = j == n_ - 1 ? options_.terminal_factor : 1.0;
-      lambda += J_[k].transpose() * (2.0 * w * (Vs_ * states_.col(j)));
+      lambda += J_[k].transpose() * (2.0 * (weight(j) * states_.col(j)));
       const Twist2 b = B_[k].transpose() * lambda;  // dJ / d mean velocity of step j
       gU->col(j) = (1.0 - lag_.g) * b + lag_.a * mu;
       mu = lag_.g * b + (1.0 - lag_.a) * mu;
@@ -190,8 +192,7 @@ double MpcProblem::trackingCost(Eigen::Matrix2Xd* gU) {
   } else {
     Eigen::Vector2d lambda = Eigen::Vector2d::Zero();
     for (int j = n_ - 1; j >= 0; --j) {
-      const double w = j == n_ - 1 ? options_.terminal_factor : 1.0;
-      lambda += 2.0 * w * (Vs_ * states_.col(j));
+      lambda += 2.0 * (weight(j) * states_.col(j));
       gU->col(j) = G_.transpose() * lambda;
     }
   }

@@ -12,12 +12,11 @@ void MpcProblem::gaussNewtonHessian(const Eigen::Matrix2Xd& U, Eigen::MatrixXd& 
   H.setZero();
   rollout(U, true);
   stateJacobian();
-  // Tracking: sum_j w_j S_j' V S_j -> 2 w_j dS_j' V dS_j (S_j depends on U_0..U_j only).
+  // Tracking: sum_j S_j' V_j S_j -> 2 dS_j' V_j dS_j (S_j depends on U_0..U_j only).
   for (int j = 0; j < n_; ++j) {
-    const double w = j == n_ - 1 ? options_.terminal_factor : 1.0;
     const int cols = 2 * (j + 1);
     const auto dS = dS_dU_.block(s_ * j, 0, s_, cols);
-    H.topLeftCorner(cols, cols).noalias() += (2.0 * w) * dS.transpose() * (Vs_ * dS);
+    H.topLeftCorner(cols, cols).noalias() += 2.0 * dS.transpose() * (weight(j) * dS);
   }
   // Increments du_j = U_j - U_{j-1}: 2 Y, plus 2 W_cc / c^2 on channels beyond their bound.
   for (int j = 0; j < n_; ++j) {

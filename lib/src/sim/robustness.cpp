@@ -113,11 +113,32 @@ struct Parser {
         study.cases.back().truth.push_back(value);
         return;
       case Section::kController:
-        if (key != "belief") fail("unknown key '" + key + "' in a [controller] (belief)");
+        if (key == "tell") return tell(value);
+        if (key != "belief") fail("unknown key '" + key + "' in a [controller] (belief, tell)");
         checkOverride(value, Kind::kBelief);
         study.controllers.back().belief.push_back(value);
         return;
     }
+  }
+
+  void tell(const std::string& value) {
+    for (std::string item : splitList(value)) {
+      if (item == "actuator") {
+        study.controllers.back().tell_actuator = true;
+      } else if (item == "pose_noise") {
+        study.controllers.back().tell_pose_noise = true;
+      } else {
+        fail("tell = '" + item + "': expected actuator and/or pose_noise");
+      }
+    }
+  }
+
+  static std::vector<std::string> splitList(const std::string& value) {
+    std::vector<std::string> out;
+    std::istringstream in(value);
+    std::string item;
+    while (std::getline(in, item, ',')) out.push_back(toLower(trimBlanks(item)));
+    return out;
   }
 
   void studyEntry(const std::string& key, const std::string& value) {
@@ -234,15 +255,60 @@ RobustnessStudy loadRobustnessStudy(const std::string& path) {
   return s;
 }
 
+namespace {
+
+// The world of a case (base, common overrides, truth): what a controller can be told about.
+Config caseWorld(const Config& base, const RobustnessStudy& study, const StudyCase& c) {
+  Config cfg = base;
+  for (const auto& list : {study.common, c.truth}) {
+    for (const auto& o : list) cfg.set(o);
+  }
+  return cfg;
+}
+
+std::string number(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+std::vector<std::string> toldBelief(const Config& world, const StudyController& k) {
+  std::vector<std::string> told = k.belief;
+  if (k.tell_actuator) {
+    told.push_back("controller.assumed_lag_tau_s=" + number(world.getDouble("robot", "lag_tau_s")));
+    told.push_back("controller.assumed_delay_s=" + number(world.getDouble("robot", "delay_s")));
+  }
+  if (k.tell_pose_noise) {
+    const double xy = world.getDouble("disturbance", "pose_noise_xy_m");
+    const double th = world.getDouble("disturbance", "pose_noise_theta_rad");
+    if (xy > 0.0 && th > 0.0) {
+      told.push_back("estimator.type=kalman");
+      told.push_back("estimator.position_std_m=" + number(xy));
+      told.push_back("estimator.heading_std_rad=" + number(th));
+    } else {
+      told.push_back("estimator.type=none");
+    }
+  }
+  return told;
+}
+
+}  // namespace
+
+std::vector<std::string> resolvedBelief(const RobustnessStudy& study, size_t case_index,
+                                        size_t controller_index) {
+  const Config world =
+      caseWorld(Config::fromFile(study.base_path), study, study.cases.at(case_index));
+  return toldBelief(world, study.controllers.at(controller_index));
+}
+
 std::vector<Config> studyConfigs(const RobustnessStudy& study) {
   const Config base = Config::fromFile(study.base_path);
   std::vector<Config> out;
   for (const auto& c : study.cases) {
+    const Config world = caseWorld(base, study, c);
     for (const auto& k : study.controllers) {
-      Config cfg = base;
-      for (const auto& list : {study.common, c.truth, k.belief}) {
-        for (const auto& o : list) cfg.set(o);
-      }
+      Config cfg = world;
+      for (const auto& o : toldBelief(world, k)) cfg.set(o);
       try {
         buildScenario(cfg);
       } catch (const ConfigError& e) {
@@ -287,20 +353,24 @@ std::string robustnessMarkdown(const RobustnessStudy& s, const std::vector<Metri
   }
   o << "\nEvery run, with the plant's truth and the controller's belief:\n\n";
   const std::vector<std::string> long_head = {
-      "case",        "plant truth", "controller",     "controller belief", "ss RMS [mm]",
-      "ss max [mm]", "gain",        "solve max [ms]", "fallbacks"};
+      "case",        "plant truth", "controller",     "controller belief",        "ss RMS [mm]",
+      "ss max [mm]", "gain",        "std v ss [m/s]", "evaluations median / p99", "solve p99 [ms]",
+      "fallbacks"};
   o << markdownRow(long_head) << markdownSeparator(long_head.size());
   for (size_t c = 0; c < s.cases.size(); ++c) {
     const double r = ssError(outcomes[c * nk + ref]);
     for (size_t k = 0; k < nk; ++k) {
       const Metrics& m = outcomes[c * nk + k];
+      const auto value = [&](const char* metric, double scale, int decimals) {
+        return formatMarkdownValue(metricOrNan(m, metric), {metric, "", scale, decimals});
+      };
       o << markdownRow(
           {s.cases[c].name, joined(s.cases[c].truth, "nominal"), s.controllers[k].name,
-           joined(s.controllers[k].belief, "as the base config"), mm(ssError(outcomes[c * nk + k])),
-           mm(metricOrNan(m, "max_position_error_m_ss")), gain(r, ssError(outcomes[c * nk + k])),
-           formatMarkdownValue(metricOrNan(m, "solve_time_max_s"),
-                               {"solve_time_max_s", "", 1000.0, 3}),
-           formatMarkdownValue(metricOrNan(m, "fallback_steps"), {"fallback_steps", "", 1.0, 0})});
+           joined(resolvedBelief(s, c, k), "as the base config"), mm(ssError(m)),
+           mm(metricOrNan(m, "max_position_error_m_ss")), gain(r, ssError(m)),
+           value("std_v_ss", 1.0, 5),
+           value("evaluations_median", 1.0, 0) + " / " + value("evaluations_p99", 1.0, 0),
+           value("solve_time_p99_s", 1000.0, 2), value("fallback_steps", 1.0, 0)});
     }
   }
   return o.str();
@@ -316,7 +386,7 @@ std::string robustnessCsv(const RobustnessStudy& s, const std::vector<Metrics>& 
     for (size_t k = 0; k < nk; ++k) {
       out += csvField(s.cases[c].name) + "," + csvField(joined(s.cases[c].truth, "nominal")) + "," +
              csvField(s.controllers[k].name) + "," +
-             csvField(joined(s.controllers[k].belief, "as the base config"));
+             csvField(joined(resolvedBelief(s, c, k), "as the base config"));
       for (const auto& col : reportColumns()) {
         out += "," + csvCell(outcomes[c * nk + k], col);
       }

@@ -106,7 +106,12 @@ std::unique_ptr<Controller> buildController(const Config& c) {
   auto observer = observerFromConfig(c, belief, model == ObserverModel::kPolar ? 2 : 3);
   CompensationOptions co;
   co.actuator = actuatorBeliefFromConfig(c);
-  if (!observer && co.actuator.ideal()) return feedback;
+  co.estimate_pose = c.getString("estimator", "type") == "kalman";
+  co.estimator.position_std_m = c.getDouble("estimator", "position_std_m");
+  co.estimator.heading_std_rad = c.getDouble("estimator", "heading_std_rad");
+  co.estimator.process_position_std_m = c.getDouble("estimator", "process_position_std_m");
+  co.estimator.process_heading_std_rad = c.getDouble("estimator", "process_heading_std_rad");
+  if (!observer && co.actuator.ideal() && !co.estimate_pose) return feedback;
   co.model = model;
   co.channel = belief.channel;
   co.min_abs_cos = c.getDouble("observer", "min_abs_cos");
@@ -163,6 +168,11 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
   p.v_max = c.getDouble("robot", "v_max");
   p.w_max = c.getDouble("robot", "w_max");
   p.delay_s = c.getDouble("robot", "delay_s");
+  // The simulator applies commands on its 0.5 ms substeps.
+  if (std::abs(p.delay_s / 5e-4 - std::round(p.delay_s / 5e-4)) > 1e-6) {
+    throw ConfigError(c.source() + " [robot] delay_s = " + std::to_string(p.delay_s) +
+                      ": must be a multiple of the simulator's 0.5 ms substep");
+  }
   p.lag_tau_s = c.getDouble("robot", "lag_tau_s");
   p.odometry_noise = c.getBool("robot", "odometry_noise");
   p.xy_std_m_per_sqrt_s = c.getDouble("robot", "noise_xy_std_m_per_sqrt_s");

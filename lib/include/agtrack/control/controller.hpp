@@ -49,6 +49,10 @@ struct ControlDiagnostics {
   double frequency_scale = 1.0;                             ///< estimated common scale s
   std::array<double, kMaxHarmonics> omega_hat{};  ///< current frequency of each block [rad/s]
   bool feedforward_planned = false;               ///< u_d planned inside the MPC
+  /// The pose the controller used (the pose filter's estimate, else the measured pose) and the
+  /// filter's standard deviations (zero without the filter).
+  Pose2 pose_estimate = Pose2::Zero();
+  Eigen::Vector3d pose_estimate_std = Eigen::Vector3d::Zero();
   double solve_time_s = 0.0;
   int solver_status = 0;  ///< 0 = ok / not applicable; see mpc/solver.hpp for the codes
   int iterations = 0;

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "agtrack/control/controller.hpp"
+#include "agtrack/control/pose_estimator.hpp"
 #include "agtrack/model/actuator.hpp"
 #include "agtrack/observer/harmonic_observer.hpp"
 #include "agtrack/sim/closed_loop.hpp"
@@ -37,10 +38,14 @@ struct CompensationOptions {
   /// plans from the pose predicted over the delay, and the observer's innovation uses the same
   /// lagged, delayed one-step model.
   ActuatorBelief actuator;
+  /// [estimator] type = kalman: filter the measured pose before the feedback law and the
+  /// observer see it.
+  bool estimate_pose = false;
+  PoseEstimatorOptions estimator;
 };
 
 /// u = u_m - u_d. Without an observer it is the feedback law alone (d_hat = 0), behind the
-/// actuator predictor when the controller believes in a lag or delay.
+/// pose filter and the actuator predictor when the controller has them.
 class HybridController final : public Controller {
  public:
   /// `observer` may be empty (no compensation). Throws std::invalid_argument for a combination
@@ -77,6 +82,8 @@ class HybridController final : public Controller {
   // one-step model, whose innovation then holds the disturbance).
   ActuatorPredictor net_, sent_;
   Eigen::Vector2d delta_sent_ = Eigen::Vector2d::Zero();  // delta_hat(k) behind this command
+  std::optional<PoseEstimator> estimator_;
+  Pose2 pose_now_ = Pose2::Zero();  // the pose the step used (filtered, else measured)
 };
 
 }  // namespace agtrack

@@ -49,12 +49,12 @@ class ActuatorPredictor {
   /// The command in effect over the period starting now, `sent` being the command sent now.
   const Twist2& inEffect(const Twist2& sent) const;
   /// The pose and velocity when the command sent now takes effect: `pose` (now) moved with the
-  /// commands in the delay line through the lag (Euler, as eq. 1).
+  /// commands in the delay line through the lag (exact arcs of the mean velocities).
   void predict(const Pose2& pose, Pose2& pose_out, Twist2& velocity_out) const;
   /// The pose after this period from `pose`, `sent` being the command sent now. B (optional) =
-  /// d pose_next / d nu_bar, the input matrix of the mean velocity.
-  Pose2 oneStep(const Pose2& pose, const Twist2& sent,
-                Eigen::Matrix<double, 3, 2>* B = nullptr) const;
+  /// d pose_next / d nu_bar, the input matrix of the mean velocity; A = d pose_next / d pose.
+  Pose2 oneStep(const Pose2& pose, const Twist2& sent, Eigen::Matrix<double, 3, 2>* B = nullptr,
+                Eigen::Matrix3d* A = nullptr) const;
   /// The period ends: `sent` joins the delay line, the lag state advances.
   void advance(const Twist2& sent);
   void reset();

@@ -47,8 +47,11 @@ struct MpcOptions {
   /// The heading weight is small on purpose: with Euler steps on a curve the exact-tracking
   /// heading leads the reference by w T / 2, and a large V(2,2) trades position error for it.
   Eigen::Matrix3d V = Eigen::Vector3d(10.0, 10.0, 0.1).asDiagonal();
-  /// Multiplies V at the last prediction step: a short horizon (0.4 s) needs it for lateral
-  /// convergence (measured: 20 s circle, final error 0.47 mm at 1, 0.23 mm at 10).
+  /// Multiplies the position part of V at the last prediction step (S V S with S =
+  /// diag(sqrt(f), sqrt(f), 1)): a short horizon (0.4 s) needs it for lateral convergence. The
+  /// heading weight is not amplified: at the last step it would hold the heading on the
+  /// reference where a lateral error needs it turned (measured with a 0.2 s actuator lag:
+  /// 0.158 mm steady state with V x 10 at the last step, 0.017 mm with this weight).
   double terminal_factor = 10.0;
   Eigen::Matrix2d Y = Eigen::Vector2d(0.1, 0.1).asDiagonal();  ///< on du (eq. 22)
   /// On gamma (eq. 22). W / c^2 is the price of an increment beyond its bound; much stiffer

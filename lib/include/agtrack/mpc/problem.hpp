@@ -84,6 +84,8 @@ class MpcProblem final : public NlpCallbacks {
   bool literal_, unicycle_;
   double dt_;
   Eigen::MatrixXd Vs_;  // V restricted to the model's state (s x s)
+  Eigen::MatrixXd Vt_;  // the weight of the last step (position part times terminal_factor)
+  const Eigen::MatrixXd& weight(int j) const { return j == n_ - 1 ? Vt_ : Vs_; }
 
   // Step data
   Pose2 pose_ = Pose2::Zero();

@@ -49,7 +49,7 @@ struct ObserverOptions {
   /// An integrating mode per channel (needs kKalman); update() then takes H as m x 2.
   bool bias_state = false;
   /// Per-step standard deviation of the bias random walk [channel units per step].
-  double bias_process_std = 3e-2;
+  double bias_process_std = 3e-3;
   /// Estimate the frequencies online (extended Kalman filter; needs kKalman).
   bool adapt_frequency = false;
   /// Band of every estimated frequency relative to its nominal value; contains 1.

@@ -14,6 +14,7 @@
 //   truth = disturbance.frequency_scale=1.05   // (repeatable; none: the nominal world)
 //   [controller MPC]
 //   belief = observer.enabled=false            // (repeatable)
+//   tell = actuator                            // (optional) assumed_* = the case's robot.*
 
 #include <string>
 #include <vector>
@@ -31,6 +32,12 @@ struct StudyCase {
 struct StudyController {
   std::string name;
   std::vector<std::string> belief;  ///< "section.key=value", controller sections only
+  /// `tell = actuator`: the controller is told the case's robot.lag_tau_s and robot.delay_s
+  /// (as controller.assumed_*); `tell = pose_noise`: its pose filter is told the case's
+  /// disturbance.pose_noise_* (estimator.type = kalman with those std. deviations; none when
+  /// the case has no pose noise). The long table states the values told.
+  bool tell_actuator = false;
+  bool tell_pose_noise = false;
 };
 
 struct RobustnessStudy {
@@ -54,8 +61,12 @@ bool isTruthSection(const std::string& section);
 bool isBeliefSection(const std::string& section);
 
 /// One config per (case, controller), case-major: the base, the common overrides, the case's
-/// truth, the controller's belief. Every config is validated (buildScenario) before returning.
+/// truth, the controller's belief (with what it is told). Every config is validated
+/// (buildScenario) before returning.
 std::vector<Config> studyConfigs(const RobustnessStudy& study);
+/// The belief overrides of a controller in a case (its own, then what it is told).
+std::vector<std::string> resolvedBelief(const RobustnessStudy& study, size_t case_index,
+                                        size_t controller_index);
 /// "case / controller" labels in the order of studyConfigs.
 std::vector<std::string> studyLabels(const RobustnessStudy& study);
 
