@@ -100,6 +100,7 @@ void BM_MpcStep(benchmark::State& state) {
   o.algorithm = static_cast<MpcAlgorithm>(state.range(2));
   o.gradient = state.range(3) == 0 ? MpcGradient::kAnalytic : MpcGradient::kFiniteDifference;
   o.precondition = state.range(5) != 0;
+  o.gauss_newton_iterations = static_cast<int>(state.range(6));
   TrackingLoop loop(o, state.range(4) != 0);
   std::vector<double> times, cpu_times;
   times.reserve(100000);
@@ -125,13 +126,12 @@ constexpr int kLbfgs = static_cast<int>(MpcAlgorithm::kLbfgs);
 constexpr int kMma = static_cast<int>(MpcAlgorithm::kMma);
 
 BENCHMARK(BM_MpcStep)
-    ->ArgNames({"model", "n", "alg", "fd", "offset", "pre"})
-    ->ArgsProduct({{0, 1}, {10, 20, 40}, {kSlsqp, kLbfgs}, {0, 1}, {0}, {1}})
-    ->ArgsProduct({{0}, {10, 20, 40}, {kSlsqp}, {0, 1}, {0}, {0}})
-    ->Args({0, 20, kMma, 0, 0, 1})
-    ->Args({0, 20, kMma, 0, 0, 0})
-    ->Args({0, 20, kSlsqp, 0, 1, 1})
-    ->Args({0, 20, kLbfgs, 0, 1, 1})
+    ->ArgNames({"model", "n", "alg", "fd", "offset", "pre", "gn"})
+    ->ArgsProduct({{0}, {20, 40, 80}, {kSlsqp, kLbfgs}, {0}, {0, 1}, {0, 1}, {0, 2, 4}})
+    ->ArgsProduct({{0, 1}, {10, 20, 40}, {kSlsqp, kLbfgs}, {0, 1}, {0}, {1}, {0}})
+    ->ArgsProduct({{0}, {10, 20, 40}, {kSlsqp}, {0, 1}, {0}, {0}, {0}})
+    ->Args({0, 20, kMma, 0, 0, 1, 0})
+    ->Args({0, 20, kMma, 0, 0, 0, 0})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

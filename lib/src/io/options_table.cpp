@@ -241,6 +241,10 @@ void addMpcSolver(std::vector<OptionDef>& t) {
                      "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)",
                      0));
   t.push_back(boolean("mpc", "warm_start", "true", "start from the shifted previous plan"));
+  t.push_back(integer("mpc", "gauss_newton_iterations", "0",
+                      "Riccati Gauss-Newton steps on the start plan before NLopt (reduced "
+                      "unicycle without state bounds; 0 = none)",
+                      0, 20));
   t.push_back(choice("mpc", "feedforward", "planned",
                      "with the observer: planned (the MPC bounds the applied u_m - u_d over the "
                      "horizon, the estimate propagated forward) or post (paper Remark 4: "

@@ -1,5 +1,6 @@
 #include "agtrack/mpc/mpc.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <string>
@@ -44,10 +45,16 @@ struct ModelPredictiveController::Impl {
     plan.setZero(2, n);
     start.setZero(2, n);
     candidate.setZero(2, n);
+    step.setZero(2, n);
+    trial.setZero(2, n);
+    gauss_newton = o.gauss_newton_iterations > 0 && o.model == MpcModel::kUnicycle &&
+                   o.formulation == MpcFormulation::kReduced && !o.state_bounds;
     shift = T / o.predictionPeriod(T);
   }
 
   void coldStart();
+  void refineStart(MpcResult& r);
+  void clampToBounds(Eigen::Matrix2Xd& U) const;
   void shiftedPlan(Eigen::Matrix2Xd& out) const;
   SolveSummary attempt(MpcResult& r);
   int classify(const SolveSummary& s);
@@ -62,10 +69,11 @@ struct ModelPredictiveController::Impl {
   NlpCallbacks* analytic = nullptr;         // the problem the solver sees, exact derivatives
   NlpCallbacks* callbacks = nullptr;        // what the backend is given (analytic or fd)
   Eigen::VectorXd x, lower, upper, cons;
-  Eigen::Matrix2Xd plan, start, candidate;
+  Eigen::Matrix2Xd plan, start, candidate, step, trial;
   double shift = 1.0;  // plan shift per control step, in prediction steps (T / dt_pred)
   bool has_plan = false;
   int plan_age = 0;  // consecutive steps served from an old plan (rung 3)
+  bool gauss_newton = false;  // refineStart applies
 };
 
 // Feed-forward (v_r, w_r), rate limited from u_m(k-1) by the hard du bounds and clamped to the
@@ -78,6 +86,40 @@ void ModelPredictiveController::Impl::coldStart() {
     const Twist2 ff = problem.feedForward(j).cwiseMax(lo).cwiseMin(hi);
     u = ff.cwiseMax(u + options.du_min).cwiseMin(u + options.du_max);
     start.col(j) = u.cwiseMax(lo).cwiseMin(hi);
+  }
+}
+
+void ModelPredictiveController::Impl::clampToBounds(Eigen::Matrix2Xd& U) const {
+  for (int j = 0; j < options.horizon; ++j) {
+    U.col(j) = U.col(j).cwiseMax(problem.inputLower(j)).cwiseMin(problem.inputUpper(j));
+  }
+}
+
+// Gauss-Newton steps on the start plan (projected onto the input box, halved until the exact
+// cost decreases): a Newton-type start from which NLopt needs a few evaluations, also after a
+// large initial error where a quasi-Newton method from a poor start needs hundreds.
+void ModelPredictiveController::Impl::refineStart(MpcResult& r) {
+  if (!gauss_newton) return;
+  clampToBounds(start);
+  double f = problem.cost(start.data(), nullptr);
+  ++r.summary.evaluations;
+  for (int it = 0; it < options.gauss_newton_iterations; ++it) {
+    if (!problem.gaussNewtonStep(start, step)) return;
+    bool accepted = false;
+    for (double alpha = 1.0; alpha > 1e-3 && !accepted; alpha *= 0.5) {
+      trial = start + alpha * step;
+      clampToBounds(trial);
+      const double ft = problem.cost(trial.data(), nullptr);
+      ++r.summary.evaluations;
+      accepted = std::isfinite(ft) && ft < f;
+      if (accepted) {
+        const double decrease = f - ft;
+        start.swap(trial);
+        f = ft;
+        if (decrease <= options.ftol_rel * std::abs(f)) return;
+      }
+    }
+    if (!accepted) return;
   }
 }
 
@@ -171,6 +213,7 @@ void ModelPredictiveController::reset() {
 }
 
 MpcResult ModelPredictiveController::step(const MpcInput& in) {
+  const auto started = std::chrono::steady_clock::now();
   Impl& m = *impl_;
   m.problem.update(in.pose, in.reference, in.preview, in.u_prev, in.input_offset, in.drift,
                    in.velocity);
@@ -182,10 +225,12 @@ MpcResult ModelPredictiveController::step(const MpcInput& in) {
   } else {
     m.coldStart();
   }
+  m.refineStart(r);
   SolveSummary s = m.attempt(r);
   int rung = m.classify(s);
   if (rung < 0 && warm) {
     m.coldStart();
+    m.refineStart(r);
     s = m.attempt(r);
     rung = m.classify(s) >= 0 ? kRungColdStart : -1;
   }
@@ -215,6 +260,9 @@ MpcResult ModelPredictiveController::step(const MpcInput& in) {
   r.summary.cost = s.cost;
   r.fallback_rung = rung;
   r.gamma = m.problem.relaxingFactor(r.u_m - in.u_prev);
+  // The whole step (start plan, refinement, every attempt), not only the solver's share.
+  r.summary.solve_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
 }
 

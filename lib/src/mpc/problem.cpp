@@ -37,6 +37,8 @@ MpcProblem::MpcProblem(const MpcOptions& options, double control_period_s)
   A_.assign(static_cast<size_t>(n_), Eigen::Matrix3d::Identity());
   J_.assign(static_cast<size_t>(n_), Eigen::Matrix3d::Identity());
   B_.assign(static_cast<size_t>(n_), Eigen::Matrix<double, 3, 2>::Zero());
+  gn_feedback_.assign(static_cast<size_t>(n_), Eigen::Matrix<double, 2, 7>::Zero());
+  gn_feedforward_.setZero(2, n_);
 }
 
 void MpcProblem::update(const Pose2& pose, const ReferenceSample& reference,

@@ -20,16 +20,9 @@ void MpcProblem::gaussNewtonHessian(const Eigen::Matrix2Xd& U, Eigen::MatrixXd& 
   }
   // Increments du_j = U_j - U_{j-1}: 2 Y, plus 2 W_cc / c^2 on channels beyond their bound.
   for (int j = 0; j < n_; ++j) {
-    const Twist2 du = U.col(j) - (j == 0 ? u_prev_ : Twist2(U.col(j - 1)));
-    Eigen::Matrix2d K = 2.0 * options_.Y;
-    for (int c = 0; c < 2; ++c) {
-      if (du(c) > options_.du_max(c)) {
-        K(c, c) += 2.0 * options_.W(c, c) / (options_.c_max(c) * options_.c_max(c));
-      }
-      if (du(c) < options_.du_min(c)) {
-        K(c, c) += 2.0 * options_.W(c, c) / (options_.c_min(c) * options_.c_min(c));
-      }
-    }
+    Twist2 gradient;
+    Eigen::Matrix2d K;
+    incrementModel(U.col(j) - (j == 0 ? u_prev_ : Twist2(U.col(j - 1))), gradient, K);
     H.block<2, 2>(2 * j, 2 * j) += K;
     if (j > 0) {
       H.block<2, 2>(2 * (j - 1), 2 * (j - 1)) += K;

@@ -59,6 +59,7 @@ MpcOptions mpcOptionsFromConfig(const Config& c) {
   o.max_evaluations = c.getInt(sec, "max_evaluations");
   o.max_solve_time_s = c.getDouble(sec, "max_solve_time_s");
   o.warm_start = c.getBool(sec, "warm_start");
+  o.gauss_newton_iterations = c.getInt(sec, "gauss_newton_iterations");
   o.lag_tau_s = c.getDouble("controller", "assumed_lag_tau_s");
   o.integration =
       pick<Integration>(c.getString(sec, "integration"),

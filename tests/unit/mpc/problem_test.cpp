@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <random>
 #include <string>
 #include <tuple>
@@ -223,6 +224,42 @@ TEST(MpcProblem, UpdateThrowsWhenUnicyclePreviewIsMissingOrShort) {
   o.model = MpcModel::kPolar;
   MpcProblem polar(o, 0.02);
   EXPECT_NO_THROW(polar.update(Pose2::Zero(), now, nullptr, Twist2::Zero()));
+}
+
+}  // namespace
+}  // namespace agtrack
+
+namespace agtrack {
+namespace {
+
+TEST(MpcProblem, RiccatiStepEqualsTheDenseGaussNewtonStep) {
+  std::mt19937 rng(5);
+  for (const double lag : {0.0, 0.12}) {
+    MpcOptions o;
+    o.horizon = 15;
+    o.lag_tau_s = lag;
+    o.V << 10, 1, 0, 1, 8, 0.5, 0, 0.5, 2;
+    o.W << 40, 0, 0, 20;  // diagonal: the eliminated slack's curvature
+    MpcProblem p(o, 0.02);
+    for (int trial = 0; trial < 10; ++trial) {
+      RandomStep s = randomStep(rng, o.horizon, 0.02);
+      p.update(s.pose, s.now, &s.preview, s.u_prev, nullptr, nullptr, Twist2(0.2, -0.3));
+      const Eigen::VectorXd x = randomVariables(rng, p, false);  // slack often active
+      Eigen::Matrix2Xd U = Eigen::Map<const Eigen::Matrix2Xd>(x.data(), 2, o.horizon);
+      Eigen::VectorXd grad(p.dimension());
+      p.cost(x.data(), grad.data());
+      Eigen::MatrixXd H;
+      p.gaussNewtonHessian(U, H);
+      const Eigen::VectorXd dense = -H.ldlt().solve(grad);
+      Eigen::Matrix2Xd step;
+      ASSERT_TRUE(p.gaussNewtonStep(U, step));
+      const Eigen::Map<const Eigen::VectorXd> riccati(step.data(), p.dimension());
+      // Both solve H dU = -g; H is ill-conditioned (weights 0.1 to 400), so compare residuals.
+      // Measured: relative residuals up to 4.8e-12, steps apart by up to 1.1e-6 relative.
+      EXPECT_LT((H * riccati + grad).norm(), 3e-11 * grad.norm()) << "lag " << lag << " " << trial;
+      EXPECT_LT((riccati - dense).norm(), 5e-6 * dense.norm()) << "lag " << lag << " " << trial;
+    }
+  }
 }
 
 }  // namespace

@@ -90,6 +90,10 @@ struct MpcOptions {
   int max_evaluations = 1000;
   double max_solve_time_s = 0.0;                  ///< wall budget per solve; 0 = none
   bool warm_start = true;                         ///< start from the shifted previous plan
+  /// Gauss-Newton iterations (Riccati steps, O(n) each, with a projected backtracking line
+  /// search on the exact cost) that improve the start plan before NLopt solves from it
+  /// (kReduced unicycle without state bounds; 0 = none).
+  int gauss_newton_iterations = 0;
   Integration integration = Integration::kEuler;  ///< unicycle prediction (eq. 1 is Euler)
   /// The controller's belief about the actuator lag [s] (controller.assumed_lag_tau_s): with
   /// tau > 0 the unicycle prediction carries the velocity as a state, driven by the plan through

@@ -67,6 +67,11 @@ class MpcProblem final : public NlpCallbacks {
   /// at U, with the slack terms of the increments that are beyond their bounds at U. Used to
   /// precondition the solver (mpc/preconditioned.hpp); writes into a preallocated H.
   void gaussNewtonHessian(const Eigen::Matrix2Xd& U, Eigen::MatrixXd& H);
+  /// kReduced unicycle: the Gauss-Newton step at U (the minimiser of the quadratic model with
+  /// the exact gradient and gaussNewtonHessian's curvature, box bounds ignored), by a Riccati
+  /// recursion in O(n) (problem_riccati.cpp). Returns false (step unset) for other problems or a
+  /// non-finite step. Does not allocate.
+  bool gaussNewtonStep(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd& step);
   /// Predicted bounded states S (s x n) of the last cost() or inequalities() call.
   const Eigen::MatrixXd& predictedStates() const { return states_; }
 
@@ -78,6 +83,8 @@ class MpcProblem final : public NlpCallbacks {
   void literalInequalities(const double* x, double* c, double* jac) const;
   void stateInequalities(int row, double* c, double* jac);
   void inputsToVariableGradient(const Eigen::Matrix2Xd& gU, double* grad) const;
+  /// Gradient and Gauss-Newton curvature of the increment term (du' Y du + gamma' W gamma).
+  void incrementModel(const Twist2& du, Twist2& gradient, Eigen::Matrix2d& curvature) const;
 
   MpcOptions options_;
   int n_, s_;
@@ -106,6 +113,8 @@ class MpcProblem final : public NlpCallbacks {
   Eigen::MatrixXd dS_dU_;   // (s n) x (2n), block (j, i) = dS_j / dU_i
   std::vector<Eigen::Matrix3d> A_, J_;
   std::vector<Eigen::Matrix<double, 3, 2>> B_;
+  std::vector<Eigen::Matrix<double, 2, 7>> gn_feedback_;  // Riccati gains of gaussNewtonStep
+  Eigen::Matrix2Xd gn_feedforward_;
 };
 
 }  // namespace agtrack
