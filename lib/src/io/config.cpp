@@ -1,17 +1,16 @@
 #include "agtrack/io/config.hpp"
 
-#include <mrpt/config/CConfigFileMemory.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "agtrack/io/options.hpp"
+#include "ini_lines.hpp"
+#include "input_file.hpp"
 
 namespace agtrack {
 
@@ -27,19 +26,27 @@ std::string mapKey(const std::string& section, const std::string& key) {
   throw ConfigError(what + ": " + message);
 }
 
-// Splits "a b, c" into tokens on blanks and commas.
-std::vector<std::string> tokens(const std::string& text) {
+// Splits "a b, c" into tokens on blanks and commas; an empty item ("1,,2", "1,") is an error.
+std::vector<std::string> tokens(const std::string& text, const std::string& what) {
   std::vector<std::string> out;
   std::string cur;
-  for (char c : text) {
-    if (c == ' ' || c == '\t' || c == ',') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
+  bool after_comma = false;  // a comma was seen since the last item
+  for (char c : text + " ") {
+    if (c != ' ' && c != '\t' && c != ',') {
       cur += c;
+      continue;
+    }
+    if (!cur.empty()) {
+      out.push_back(cur);
+      cur.clear();
+      after_comma = false;
+    }
+    if (c == ',') {
+      if (after_comma || out.empty()) fail(what, "'" + text + "' has an empty entry");
+      after_comma = true;
     }
   }
-  if (!cur.empty()) out.push_back(cur);
+  if (after_comma) fail(what, "'" + text + "' has an empty entry");
   return out;
 }
 
@@ -96,6 +103,10 @@ void validateValue(const OptionDef& def, const std::string& text, const std::str
       break;
     case OptionKind::kVector: {
       const Eigen::VectorXd v = parseVector(text, what);
+      if (def.rows == 0 && v.size() > kMaxListRows) {
+        fail(what, "has " + std::to_string(v.size()) + " entries, at most " +
+                       std::to_string(kMaxListRows));
+      }
       if (def.rows > 0 && v.size() != def.rows) {
         fail(what, "'" + text + "' has " + std::to_string(v.size()) + " entries, expected " +
                        describeExpected(def));
@@ -105,6 +116,10 @@ void validateValue(const OptionDef& def, const std::string& text, const std::str
     }
     case OptionKind::kMatrix: {
       const Eigen::MatrixXd m = parseMatrix(text, what);
+      if (def.rows == 0 && m.rows() > kMaxListRows) {
+        fail(what,
+             "has " + std::to_string(m.rows()) + " rows, at most " + std::to_string(kMaxListRows));
+      }
       if ((def.rows > 0 && m.rows() != def.rows) || m.cols() != def.cols) {
         fail(what, "'" + text + "' is " + std::to_string(m.rows()) + "x" +
                        std::to_string(m.cols()) + ", expected " + describeExpected(def));
@@ -188,7 +203,7 @@ Eigen::VectorXd parseVector(const std::string& text, const std::string& what) {
   if (inner.find(';') != std::string::npos) {
     fail(what, "'" + text + "' has ';' but a vector was expected");
   }
-  const auto items = tokens(inner);
+  const auto items = tokens(inner, what);
   if (items.empty()) fail(what, "'" + text + "' is an empty vector");
   Eigen::VectorXd v(static_cast<Eigen::Index>(items.size()));
   for (size_t i = 0; i < items.size(); ++i)
@@ -198,13 +213,23 @@ Eigen::VectorXd parseVector(const std::string& text, const std::string& what) {
 
 Eigen::MatrixXd parseMatrix(const std::string& text, const std::string& what) {
   const std::string t = trimBlanks(text);
-  if (t.empty() || t.front() != '[' || t.back() != ']') {
+  if (t.size() < 2 || t.front() != '[' || t.back() != ']') {
     fail(what, "'" + text + "' is not a matrix (expected [a b; c d])");
   }
+  const std::string inner = t.substr(1, t.size() - 2);
+  if (trimBlanks(inner).empty()) fail(what, "'" + text + "' is an empty matrix");
   std::vector<Eigen::VectorXd> rows;
-  std::stringstream ss(t.substr(1, t.size() - 2));
-  std::string row;
-  while (std::getline(ss, row, ';')) rows.push_back(parseVector(row, what));
+  for (size_t from = 0;;) {
+    const size_t semi = inner.find(';', from);
+    const std::string row = inner.substr(from, semi == std::string::npos ? semi : semi - from);
+    if (trimBlanks(row).empty()) fail(what, "'" + text + "' has an empty row");
+    if (row.find_first_of("[]") != std::string::npos) {
+      fail(what, "'" + text + "' has a bracket inside (expected [a b; c d])");
+    }
+    rows.push_back(parseVector(row, what));
+    if (semi == std::string::npos) break;
+    from = semi + 1;
+  }
   for (const auto& r : rows) {
     if (r.size() != rows.front().size()) fail(what, "'" + text + "' has rows of unequal length");
   }
@@ -232,12 +257,8 @@ Config::Config(std::string source) : source_(std::move(source)) {
 }
 
 Config Config::fromFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open config file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ConfigError(path + ": read error");
-  Config cfg = fromText(ss.str(), path);
+  Config cfg =
+      fromText(readInputFile(path, "a config file", kMaxConfigBytes, InputKind::kConfig), path);
   cfg.base_dir_ = std::filesystem::path(path).parent_path().string();
   return cfg;
 }
@@ -246,49 +267,20 @@ Config Config::embeddedDefault() {
   return fromText(std::string(embeddedDefaultConfig()), "<embedded config/default.ini>");
 }
 
-// MRPT's ini reader treats a whole-line `// a = b` comment as a key; drop comment lines first.
-std::string withoutCommentLines(const std::string& text) {
-  std::stringstream in(text);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    const std::string t = trimBlanks(line);
-    const bool comment = t.rfind("//", 0) == 0 || t.rfind('#', 0) == 0 || t.rfind(';', 0) == 0;
-    // `key = // note` leaves the value empty; MRPT would keep "// note" as the value.
-    const auto eq = line.find('=');
-    if (!comment && eq != std::string::npos &&
-        trimBlanks(line.substr(eq + 1)).rfind("//", 0) == 0) {
-      line = line.substr(0, eq + 1);
-    }
-    out += comment ? "" : line;
-    out += '\n';  // keep line numbers stable
-  }
-  return out;
-}
-
 Config Config::fromText(const std::string& text, const std::string& source) {
   Config cfg(source);
-  mrpt::config::CConfigFileMemory ini(withoutCommentLines(text));
-  std::vector<std::string> sections;
-  ini.getAllSections(sections);
   const auto known_sections = allSections();
-  for (const auto& section : sections) {
-    const std::string sec = toLower(section);
-    if (sec.empty()) {
-      std::vector<std::string> keys;
-      ini.getAllKeys(section, keys);
-      if (keys.empty()) continue;
-      throw ConfigError(source + ": key '" + keys.front() + "' appears before any [section]");
+  const IniText ini = parseIniLines(text, source);
+  for (const IniEntry& s : ini.sections) {
+    if (std::find(known_sections.begin(), known_sections.end(), toLower(s.section)) ==
+        known_sections.end()) {
+      throw ConfigError(source + ":" + std::to_string(s.line) + ": unknown section [" + s.section +
+                        "]" + suggestion(s.section, known_sections));
     }
-    if (std::find(known_sections.begin(), known_sections.end(), sec) == known_sections.end()) {
-      throw ConfigError(source + ": unknown section [" + section + "]" +
-                        suggestion(section, known_sections));
-    }
-    std::vector<std::string> keys;
-    ini.getAllKeys(section, keys);
-    for (const auto& key : keys) {
-      cfg.assign(sec, key, trimBlanks(ini.read_string(section, key, "")),
-                 source + " [" + section + "] " + key);
-    }
+  }
+  for (const IniEntry& e : ini.entries) {
+    cfg.assign(toLower(e.section), e.key, e.value,
+               source + ":" + std::to_string(e.line) + " [" + e.section + "] " + e.key);
   }
   return cfg;
 }

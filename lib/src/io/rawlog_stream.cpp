@@ -4,6 +4,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include "agtrack/io/path_loader.hpp"
+#include "input_file.hpp"
 
 namespace agtrack {
 
@@ -23,6 +24,7 @@ std::string mrptMessage(const std::string& s) {
 void forEachRawlogEntry(
     const std::string& path,
     const std::function<void(const mrpt::serialization::CSerializable::Ptr&, size_t)>& visit) {
+  checkInputFile(path, "a rawlog", kMaxRawlogBytes, InputKind::kData);
   mrpt::io::CFileGZInputStream file;
   if (!file.open(path)) throw DataError(path + ": cannot open rawlog");
   auto archive = mrpt::serialization::archiveFrom(file);

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/io/path_loader.hpp"
 #include "agtrack/io/run_output.hpp"
+#include "input_file.hpp"
 
 namespace agtrack {
 
@@ -84,13 +84,6 @@ void readRow(const std::string& path, size_t line_no, const std::string& line, R
   }
 }
 
-std::string slurp(const fs::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 bool RunTable::has(const std::string& name) const {
@@ -154,8 +147,7 @@ void setLimitsFromIni(RunTable& table, const std::string& ini_text) {
 }
 
 RunTable readRunCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(path + ": cannot open run CSV");
+  std::istringstream in(readInputFile(path, "a run CSV", kMaxRunCsvBytes, InputKind::kData));
   RunTable table;
   table.label = labelFor(path, "run.csv");
   std::string line;
@@ -198,7 +190,10 @@ RunTable readRun(const std::string& dir_or_file) {
                     "' (expected a run folder, a .csv or a .rawlog)");
   }
   const fs::path ini = file.parent_path() / "config.ini";
-  if (fs::exists(ini, ec)) setLimitsFromIni(table, slurp(ini));
+  if (fs::exists(ini, ec)) {
+    setLimitsFromIni(table, readInputFile(ini.string(), "a run's config.ini", kMaxConfigBytes,
+                                          InputKind::kData));
+  }
   return table;
 }
 

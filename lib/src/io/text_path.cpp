@@ -1,9 +1,9 @@
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "agtrack/io/path_loader.hpp"
+#include "input_file.hpp"
 
 namespace agtrack {
 
@@ -27,10 +27,34 @@ std::vector<double> numbersOf(const std::string& line, const std::string& where)
 
 }  // namespace
 
+// Magnitudes beyond these are no recording of a robot or a UAV (and would overflow the
+// arithmetic of speeds, retiming and plots): 10,000 km covers UTM coordinates, 1e10 s UNIX time.
+constexpr double kMaxPathCoordinate = 1e7;
+constexpr double kMaxPathTime = 1e10;
+// Samples closer than this in time count as a repeated timestamp.
+constexpr double kMinSampleSpacing = 1e-6;
+
+void checkMagnitudes(const TimedPosition& p, const std::string& where) {
+  if (std::abs(p.t) > kMaxPathTime) {
+    throw DataError(where + ": time " + std::to_string(p.t) + " s is out of range (|t| <= 1e10 s)");
+  }
+  for (const double c : {p.x, p.y, p.z}) {
+    if (std::abs(c) > kMaxPathCoordinate) {
+      std::ostringstream o;
+      o << where << ": coordinate " << c << " m is out of range (|x|, |y|, |z| <= 1e7 m)";
+      throw DataError(o.str());
+    }
+  }
+}
+
 void checkPathSamples(LoadedPath& path, const std::string& source, double max_gap_s,
                       const char* entry_word) {
   auto& s = path.samples;
   if (s.empty()) throw DataError(source + ": no path samples found");
+  if (s.size() > kMaxPathSamples) {
+    throw DataError(source + ": more than " + std::to_string(kMaxPathSamples) +
+                    " path samples (thin the recording)");
+  }
   std::vector<TimedPosition> kept;
   std::vector<double> headings;
   std::vector<size_t> entries;
@@ -42,9 +66,10 @@ void checkPathSamples(LoadedPath& path, const std::string& source, double max_ga
     if (!finite) {
       throw DataError(source + ": " + entry + " has a non-finite time or position");
     }
+    checkMagnitudes(s[i], source + ": " + entry);
     if (!kept.empty()) {
       const double dt = s[i].t - kept.back().t;
-      if (dt == 0.0) {
+      if (std::abs(dt) < kMinSampleSpacing) {
         path.warnings.push_back(source + ": " + entry +
                                 " repeats the timestamp of the previous one; dropped");
         continue;
@@ -69,16 +94,22 @@ void checkPathSamples(LoadedPath& path, const std::string& source, double max_ga
 }
 
 LoadedPath loadTextPath(const std::string& path, const PathLoadOptions& options) {
-  std::ifstream in(path);
-  if (!in) throw DataError(path + ": cannot open path file");
+  const std::string text =
+      readInputFile(path, "a text path file", kMaxTextPathBytes, InputKind::kData);
   LoadedPath out;
-  std::string line;
-  int lineno = 0, columns = 0;
-  while (std::getline(in, line)) {
+  int columns = 0;
+  size_t lineno = 0;
+  for (size_t from = 0; from < text.size();) {
+    const size_t nl = text.find('\n', from);
+    const std::string line = text.substr(from, nl == std::string::npos ? nl : nl - from);
+    from = nl == std::string::npos ? text.size() : nl + 1;
     ++lineno;
+    const std::string where = path + ":" + std::to_string(lineno);
+    if (line.find('\0') != std::string::npos) {
+      throw DataError(where + ": NUL byte: binary data, not a text path");
+    }
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#' || line[first] == '%') continue;
-    const std::string where = path + ":" + std::to_string(lineno);
     const std::vector<double> v = numbersOf(line, where);
     if (columns == 0) columns = static_cast<int>(v.size());
     if (static_cast<int>(v.size()) != columns || (columns != 3 && columns != 4)) {
@@ -88,14 +119,18 @@ LoadedPath loadTextPath(const std::string& path, const PathLoadOptions& options)
     if (columns == 3 && options.text_rate_hz <= 0) {
       throw DataError(where + ": rows 'x y phi' have no time; set reference.text_rate_hz");
     }
+    if (out.samples.size() >= kMaxPathSamples) {
+      throw DataError(where + ": more than " + std::to_string(kMaxPathSamples) +
+                      " path samples (thin the recording)");
+    }
     const size_t k = out.samples.size();
     const double t = columns == 4 ? v[0] : static_cast<double>(k) / options.text_rate_hz;
     const size_t o = columns == 4 ? 1 : 0;
     out.samples.push_back({t, v[o], v[o + 1], 0.0});
+    checkMagnitudes(out.samples.back(), where);
     out.headings.push_back(v[o + 2]);
-    out.entries.push_back(static_cast<size_t>(lineno));
+    out.entries.push_back(lineno);
   }
-  if (in.bad()) throw DataError(path + ": read error");
   out.format = columns == 3 ? "text x y phi" : "text t x y phi";
   checkPathSamples(out, path, options.max_gap_s, "line");
   return out;

@@ -50,7 +50,7 @@ TEST(Config, UnknownSectionSuggestsTheClosestOne) {
 
 TEST(Config, UnknownKeySuggestsTheClosestOne) {
   expectConfigError([] { load("[robot]\nvmax = 1\n"); },
-                    {"test.ini [robot] vmax", "unknown key", "did you mean 'v_max'"});
+                    {"test.ini:2 [robot] vmax", "unknown key", "did you mean 'v_max'"});
 }
 
 TEST(Config, MalformedNumbersAreRejected) {
@@ -129,6 +129,18 @@ TEST(ValueParsers, VectorsAndMatricesHaveStrictShapes) {
   EXPECT_THROW(parseVector("[1 2", "v"), ConfigError);
   EXPECT_THROW(parseVector("[]", "v"), ConfigError);
   EXPECT_THROW(parseVector("[1 x]", "v"), ConfigError);
+}
+
+TEST(ValueParsers, EmptyAndDegenerateLiteralsAreErrorsNotCrashes) {
+  for (const char* text : {"[]", "[ ]", "[", "]", ""}) {
+    test::expectThrowWith<ConfigError>([&] { parseMatrix(text, "mpc.v"); }, {"mpc.v"});
+  }
+  test::expectThrowWith<ConfigError>([] { parseMatrix("[;]", "m"); }, {"empty row"});
+  test::expectThrowWith<ConfigError>([] { parseMatrix("[1 0; 0 1;]", "m"); }, {"empty row"});
+  test::expectThrowWith<ConfigError>([] { parseMatrix("[[1 0; 0 1]]", "m"); }, {"bracket"});
+  for (const char* text : {"1,,2", ",1", "1,", "[1 , , 2]"}) {
+    test::expectThrowWith<ConfigError>([&] { parseVector(text, "v"); }, {"empty entry"});
+  }
 }
 
 TEST(ClosestMatch, FindsNearMissesOnly) {

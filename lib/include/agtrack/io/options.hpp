@@ -21,10 +21,13 @@ struct OptionDef {
   double max = std::numeric_limits<double>::infinity();   ///< applied to every vector entry
   bool min_exclusive = false;
   std::vector<std::string> choices;  ///< kChoice
-  int rows = 0;                      ///< kVector: entries (0 = any); kMatrix: rows
-  int cols = 0;                      ///< kMatrix: columns
-  bool optional = false;             ///< may be left unset ("" default)
+  int rows = 0;           ///< kVector: entries, kMatrix: rows (0 = any number up to kMaxListRows)
+  int cols = 0;           ///< kMatrix: columns
+  bool optional = false;  ///< may be left unset ("" default)
 };
+
+/// Most entries (vector) or rows (matrix) an option of any length (rows = 0) accepts.
+inline constexpr int kMaxListRows = 1000;
 
 /// All options, in the order of the effective-config file.
 const std::vector<OptionDef>& optionDefinitions();

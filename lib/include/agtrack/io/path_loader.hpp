@@ -16,6 +16,9 @@ class DataError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Most samples a recorded path may have (bounds the memory of the reference built from it).
+inline constexpr size_t kMaxPathSamples = 2000000;
+
 struct PathLoadOptions {
   /// Sensor label to select in observations-only rawlogs ("" = the only pose stream present).
   std::string label;
@@ -36,8 +39,9 @@ struct LoadedPath {
 };
 
 /// Text: rows "t x y phi" (MRPT ground-truth format) or "x y phi" with text_rate_hz; blank
-/// lines and lines starting with '#' or '%' are skipped. Throws std::runtime_error naming the
-/// file and line for non-numeric, NaN, wrong column count, backwards time or gaps.
+/// lines and lines starting with '#' or '%' are skipped. The file must be a regular file of at
+/// most 64 MiB. Throws DataError naming the file and line for non-numeric, NaN, wrong column
+/// count, out-of-range values (|x|, |y| <= 1e7 m, |t| <= 1e10 s), backwards time or gaps.
 LoadedPath loadTextPath(const std::string& path, const PathLoadOptions& options);
 
 /// Rawlog: observations-only (CObservationRobotPose or CObservationOdometry selected by label)
@@ -47,8 +51,9 @@ LoadedPath loadTextPath(const std::string& path, const PathLoadOptions& options)
 /// found when the requested one is missing.
 LoadedPath loadRawlogPath(const std::string& path, const PathLoadOptions& options);
 
-/// Shared post-processing: drops exact duplicate timestamps (warning), rejects backwards time,
-/// gaps and non-finite values (error naming `source` and the entry).
+/// Shared post-processing: drops repeated timestamps (closer than 1 us; warning), rejects
+/// backwards time, gaps, non-finite or out-of-range values and more than kMaxPathSamples samples
+/// (error naming `source` and the entry).
 void checkPathSamples(LoadedPath& path, const std::string& source, double max_gap_s,
                       const char* entry_word);
 
