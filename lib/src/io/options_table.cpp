@@ -8,6 +8,8 @@ namespace agtrack {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Positions: 10,000 km covers UTM coordinates; recorded paths have the same bound (path_loader).
+constexpr double kMaxCoord = 1e7;
 
 OptionDef base(const char* s, const char* k, OptionKind kind, const char* def, const char* help) {
   OptionDef d;
@@ -28,8 +30,9 @@ OptionDef number(const char* s, const char* k, const char* def, const char* help
   return d;
 }
 
-OptionDef positive(const char* s, const char* k, const char* def, const char* help) {
-  return number(s, k, def, help, 0.0, kInf, true);
+// A number > 0 and at most `hi`.
+OptionDef positive(const char* s, const char* k, const char* def, const char* help, double hi) {
+  return number(s, k, def, help, 0.0, hi, true);
 }
 
 OptionDef integer(const char* s, const char* k, const char* def, const char* help, double lo,
@@ -52,20 +55,25 @@ OptionDef choice(const char* s, const char* k, const char* def, const char* help
 }
 
 void addSimulation(std::vector<OptionDef>& t) {
-  t.push_back(positive("simulation", "period_s", "0.02", "control period T [s] (paper: 0.02)"));
-  t.push_back(positive("simulation", "duration_s", "60", "simulated time [s]"));
+  t.push_back(
+      number("simulation", "period_s", "0.02", "control period T [s] (paper: 0.02)", 1e-3, 1));
+  t.push_back(number("simulation", "duration_s", "60",
+                     "simulated time [s] (at most 200000 control steps)", 0, 36000, true));
   t.push_back(integer("simulation", "seed", "1",
                       "seed of every random draw (noise); same seed, same output", 0, 2147483647));
 }
 
 void addRobot(std::vector<OptionDef>& t) {
-  t.push_back(number("robot", "x0", "0.4", "initial x [m]"));
-  t.push_back(number("robot", "y0", "0.1", "initial y [m]"));
-  t.push_back(number("robot", "theta0_deg", "0", "initial heading [deg]"));
-  t.push_back(positive("robot", "v_max", "0.7", "linear speed limit |v| [m/s] (QBot 2: 0.7)"));
-  t.push_back(positive("robot", "w_max", "3.14159", "turn rate limit |w| [rad/s] (QBot 2: pi)"));
-  t.push_back(positive("robot", "a_max", "1.0",
-                       "acceleration the robot can follow [m/s^2] (reference feasibility check)"));
+  t.push_back(number("robot", "x0", "0.4", "initial x [m]", -kMaxCoord, kMaxCoord));
+  t.push_back(number("robot", "y0", "0.1", "initial y [m]", -kMaxCoord, kMaxCoord));
+  t.push_back(number("robot", "theta0_deg", "0", "initial heading [deg]", -360, 360));
+  t.push_back(
+      number("robot", "v_max", "0.7", "linear speed limit |v| [m/s] (QBot 2: 0.7)", 1e-3, 100));
+  t.push_back(
+      number("robot", "w_max", "3.14159", "turn rate limit |w| [rad/s] (QBot 2: pi)", 1e-3, 100));
+  t.push_back(number("robot", "a_max", "1.0",
+                     "acceleration the robot can follow [m/s^2] (reference feasibility check)",
+                     1e-3, 1000));
   t.push_back(number("robot", "delay_s", "0",
                      "transport delay of velocity commands [s] (0.5 ms resolution)", 0, 10));
   t.push_back(number("robot", "lag_tau_s", "0",
@@ -76,8 +84,9 @@ void addRobot(std::vector<OptionDef>& t) {
                      "position random-walk intensity, world x and y [m/sqrt(s)]", 0, 10));
   t.push_back(number("robot", "noise_phi_std_rad_per_sqrt_s", "0.002",
                      "heading random-walk intensity [rad/sqrt(s)]", 0, 10));
-  t.push_back(number("robot", "noise_xy_bias_mps", "0", "position drift, world x and y [m/s]"));
-  t.push_back(number("robot", "noise_phi_bias_radps", "0", "heading drift [rad/s]"));
+  t.push_back(
+      number("robot", "noise_xy_bias_mps", "0", "position drift, world x and y [m/s]", -10, 10));
+  t.push_back(number("robot", "noise_phi_bias_radps", "0", "heading drift [rad/s]", -10, 10));
 }
 
 void addRecordedReference(std::vector<OptionDef>& t) {
@@ -91,16 +100,16 @@ void addRecordedReference(std::vector<OptionDef>& t) {
   label.optional = true;
   t.push_back(label);
   t.push_back(number("reference", "text_rate_hz", "0",
-                     "sample rate of 'x y phi' text rows [Hz] (0 = rows carry t)", 0));
-  t.push_back(
-      positive("reference", "max_gap_s", "2", "largest time step allowed between entries [s]"));
+                     "sample rate of 'x y phi' text rows [Hz] (0 = rows carry t)", 0, 1e4));
+  t.push_back(positive("reference", "max_gap_s", "2",
+                       "largest time step allowed between entries [s]", 3600));
   t.push_back(number(
       "reference", "smoothing_s", "0",
       "std. deviation of the Gaussian smoothing of recorded positions [s] (0 = none)", 0, 60));
   t.push_back(number("reference", "stop_speed_mps", "0.02",
                      "below this speed a recorded or UAV path counts as stopped: the heading is "
                      "held and w_r = 0 [m/s]",
-                     0));
+                     0, 10));
   t.push_back(boolean("reference", "translate_to_start", "false",
                       "shift a recorded path so it starts at (x0, y0)"));
   t.push_back(boolean("reference", "retime_to_limits", "false",
@@ -109,7 +118,7 @@ void addRecordedReference(std::vector<OptionDef>& t) {
 
 void addBroadcast(std::vector<OptionDef>& t) {
   t.push_back(number("reference", "broadcast_rate_hz", "0",
-                     "rate at which the AMR receives the UAV state [Hz] (0 = every step)", 0));
+                     "rate at which the AMR receives the UAV state [Hz] (0 = every step)", 0, 1e4));
   t.push_back(
       number("reference", "broadcast_latency_s", "0", "age of a received UAV state [s]", 0, 10));
   t.push_back(boolean("reference", "extrapolate", "true",
@@ -120,24 +129,32 @@ void addReference(std::vector<OptionDef>& t) {
   t.push_back(choice("reference", "type", "circle",
                      "trajectory generator, or a recorded path (rawlog, text)",
                      {"circle", "lemniscate", "line", "s_curve", "rawlog", "text", "quadrotor"}));
-  t.push_back(number("reference", "x0", "0", "start x [m] (circle, line, s_curve)"));
-  t.push_back(number("reference", "y0", "0", "start y [m] (circle, line, s_curve)"));
   t.push_back(
-      number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)"));
-  t.push_back(number("reference", "v", "0.08", "speed v_r [m/s] (circle, line; s_curve mean)"));
-  t.push_back(number("reference", "w", "0.1", "turn rate w_r [rad/s] (circle)"));
+      number("reference", "x0", "0", "start x [m] (circle, line, s_curve)", -kMaxCoord, kMaxCoord));
   t.push_back(
-      positive("reference", "lemniscate_half_width_m", "1.0", "half width of the figure-8 [m]"));
-  t.push_back(positive("reference", "lemniscate_period_s", "60", "time for one figure-8 [s]"));
+      number("reference", "y0", "0", "start y [m] (circle, line, s_curve)", -kMaxCoord, kMaxCoord));
+  t.push_back(number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)",
+                     -360, 360));
   t.push_back(
-      number("reference", "lemniscate_rotation_deg", "0", "rotation of the figure-8 [deg]"));
-  t.push_back(number("reference", "lemniscate_center_x", "0", "figure-8 centre x [m]"));
-  t.push_back(number("reference", "lemniscate_center_y", "0", "figure-8 centre y [m]"));
-  t.push_back(number("reference", "s_curve_dv", "0.05", "speed oscillation amplitude [m/s]", 0));
+      number("reference", "v", "0.08", "speed v_r [m/s] (circle, line; s_curve mean)", -100, 100));
+  t.push_back(number("reference", "w", "0.1", "turn rate w_r [rad/s] (circle)", -100, 100));
+  t.push_back(number("reference", "lemniscate_half_width_m", "1.0",
+                     "half width of the figure-8 [m]", 1e-3, 1e6));
   t.push_back(
-      positive("reference", "s_curve_speed_period_s", "20", "speed oscillation period [s]"));
-  t.push_back(number("reference", "s_curve_amplitude_m", "0.5", "lateral amplitude [m]", 0));
-  t.push_back(positive("reference", "s_curve_wavelength_m", "4", "wavelength along the path [m]"));
+      number("reference", "lemniscate_period_s", "60", "time for one figure-8 [s]", 0.1, 1e6));
+  t.push_back(number("reference", "lemniscate_rotation_deg", "0", "rotation of the figure-8 [deg]",
+                     -360, 360));
+  t.push_back(number("reference", "lemniscate_center_x", "0", "figure-8 centre x [m]", -kMaxCoord,
+                     kMaxCoord));
+  t.push_back(number("reference", "lemniscate_center_y", "0", "figure-8 centre y [m]", -kMaxCoord,
+                     kMaxCoord));
+  t.push_back(
+      number("reference", "s_curve_dv", "0.05", "speed oscillation amplitude [m/s]", 0, 100));
+  t.push_back(number("reference", "s_curve_speed_period_s", "20", "speed oscillation period [s]",
+                     0.1, 1e6));
+  t.push_back(number("reference", "s_curve_amplitude_m", "0.5", "lateral amplitude [m]", 0, 1e6));
+  t.push_back(
+      number("reference", "s_curve_wavelength_m", "4", "wavelength along the path [m]", 1e-2, 1e7));
   addRecordedReference(t);
   addBroadcast(t);
 }
@@ -159,25 +176,32 @@ OptionDef mat(const char* s, const char* k, const char* def, const char* help, i
   return d;
 }
 
+// `d` with every entry bounded to [lo, hi] (vectors and matrices).
+OptionDef bounded(OptionDef d, double lo, double hi) {
+  d.min = lo;
+  d.max = hi;
+  return d;
+}
+
 void addDisturbanceBlocks(std::vector<OptionDef>& t) {
   for (int i = 1; i <= kMaxHarmonicBlocks; ++i) {
     const std::string n = std::to_string(i);
     auto key = [&](const char* stem) { return std::string(stem) + n; };
-    OptionDef z = mat("disturbance", "", "", "", 2, 2, true);
+    OptionDef z = bounded(mat("disturbance", "", "", "", 2, 2, true), -10, 10);
     z.key = key("Z");
     z.help = "block " + n + ": 2x2 transition Z_i (eq. 14); or give freq/decay instead";
-    OptionDef f = number("disturbance", "", "", "", 0);
+    OptionDef f = number("disturbance", "", "", "", 0, 1e4);
     f.key = key("freq_radps_");
     f.optional = true;
     f.help = "block " + n + ": frequency [rad/s] (instead of Z_i)";
-    OptionDef dec = number("disturbance", "", "", "", 0);
+    OptionDef dec = number("disturbance", "", "", "", 0, 1e3);
     dec.key = key("decay_per_s_");
     dec.optional = true;
     dec.help = "block " + n + ": envelope decay rate [1/s] (with freq_radps_" + n + "; default 0)";
-    OptionDef m = vec("disturbance", "", "", "", 2, true);
+    OptionDef m = bounded(vec("disturbance", "", "", "", 2, true), -1e3, 1e3);
     m.key = key("M");
     m.help = "block " + n + ": 1x2 output row M_i (eq. 14)";
-    OptionDef z0 = vec("disturbance", "", "", "", 2, true);
+    OptionDef z0 = bounded(vec("disturbance", "", "", "", 2, true), -1e3, 1e3);
     z0.key = key("zeta0_");
     z0.help = "block " + n + ": initial state zeta_i(0) (default [0.05 0])";
     for (OptionDef* d : {&z, &f, &dec, &m, &z0}) {
@@ -192,32 +216,46 @@ void addMpcCost(std::vector<OptionDef>& t) {
                      "prediction model: unicycle (eq. 1 vs the previewed reference) or polar "
                      "(the paper's eqs. 20-21, alpha frozen; for reproduction)",
                      {"unicycle", "polar"}));
-  t.push_back(integer("mpc", "horizon", "20", "prediction horizon n [steps]", 1, 400));
+  t.push_back(integer("mpc", "horizon", "20", "prediction horizon n [steps]", 1, 50));
   t.push_back(number("mpc", "dt_pred_s", "0",
-                     "prediction period [s]; 0 = the control period; else a multiple of it", 0));
+                     "prediction period [s]; 0 = the control period; else a multiple of it", 0, 1));
   t.push_back(choice("mpc", "preview", "full",
                      "reference over the horizon: full (known future) or constant_twist (eq. 2 "
                      "from the received state)",
                      {"full", "constant_twist"}));
-  t.push_back(mat("mpc", "v", "[10 0 0; 0 10 0; 0 0 0.1]",
-                  "V of eq. 22 on [e_long e_lat e_theta] (polar: [e theta_e -])", 3, 3));
-  t.push_back(number("mpc", "terminal_factor", "10", "multiplies V at the last step", 0));
-  t.push_back(mat("mpc", "y", "[0.1 0; 0 0.1]", "Y of eq. 22 on the input increments du", 2, 2));
-  t.push_back(mat("mpc", "w", "[1 0; 0 1]", "W of eq. 22 on the relaxing factor gamma", 2, 2));
+  t.push_back(bounded(mat("mpc", "v", "[10 0 0; 0 10 0; 0 0 0.1]",
+                          "V of eq. 22 on [e_long e_lat e_theta] (polar: [e theta_e -])", 3, 3),
+                      -1e6, 1e6));
+  t.push_back(number("mpc", "terminal_factor", "10", "multiplies V at the last step", 0, 1e4));
+  t.push_back(
+      bounded(mat("mpc", "y", "[0.1 0; 0 0.1]", "Y of eq. 22 on the input increments du", 2, 2),
+              -1e6, 1e6));
+  t.push_back(bounded(
+      mat("mpc", "w", "[1 0; 0 1]", "W of eq. 22 on the relaxing factor gamma", 2, 2), -1e6, 1e6));
 }
 
 void addMpcBounds(std::vector<OptionDef>& t) {
+  t.push_back(bounded(
+      vec("mpc", "u_min", "", "lower bound of u_m [m/s rad/s] (empty: -robot limits)", 2, true),
+      -100, 100));
+  t.push_back(bounded(
+      vec("mpc", "u_max", "", "upper bound of u_m [m/s rad/s] (empty: robot limits)", 2, true),
+      -100, 100));
+  t.push_back(bounded(
+      vec("mpc", "du_min", "[-0.05 -0.2]", "lower bound of du per prediction step", 2), -100, 100));
+  t.push_back(bounded(
+      vec("mpc", "du_max", "[0.05 0.2]", "upper bound of du per prediction step", 2), -100, 100));
   t.push_back(
-      vec("mpc", "u_min", "", "lower bound of u_m [m/s rad/s] (empty: -robot limits)", 2, true));
+      bounded(vec("mpc", "c_min", "[-0.05 -0.05]", "relaxing-factor gain c_min (< 0, eq. 23)", 2),
+              -100, 100));
   t.push_back(
-      vec("mpc", "u_max", "", "upper bound of u_m [m/s rad/s] (empty: robot limits)", 2, true));
-  t.push_back(vec("mpc", "du_min", "[-0.05 -0.2]", "lower bound of du per prediction step", 2));
-  t.push_back(vec("mpc", "du_max", "[0.05 0.2]", "upper bound of du per prediction step", 2));
-  t.push_back(vec("mpc", "c_min", "[-0.05 -0.05]", "relaxing-factor gain c_min (< 0, eq. 23)", 2));
-  t.push_back(vec("mpc", "c_max", "[0.05 0.05]", "relaxing-factor gain c_max (> 0, eq. 23)", 2));
+      bounded(vec("mpc", "c_max", "[0.05 0.05]", "relaxing-factor gain c_max (> 0, eq. 23)", 2),
+              -100, 100));
   t.push_back(boolean("mpc", "state_bounds", "false", "bound the predicted error state"));
-  t.push_back(vec("mpc", "p_min", "[-1 -1 -3]", "lower state bound (with state_bounds)", 3));
-  t.push_back(vec("mpc", "p_max", "[1 1 3]", "upper state bound (with state_bounds)", 3));
+  t.push_back(bounded(vec("mpc", "p_min", "[-1 -1 -3]", "lower state bound (with state_bounds)", 3),
+                      -kMaxCoord, kMaxCoord));
+  t.push_back(bounded(vec("mpc", "p_max", "[1 1 3]", "upper state bound (with state_bounds)", 3),
+                      -kMaxCoord, kMaxCoord));
 }
 
 void addMpcSolver(std::vector<OptionDef>& t) {
@@ -232,12 +270,13 @@ void addMpcSolver(std::vector<OptionDef>& t) {
   t.push_back(choice("mpc", "gradient", "analytic",
                      "analytic (adjoint) or finite_difference (benchmark baseline)",
                      {"analytic", "finite_difference"}));
-  t.push_back(positive("mpc", "xtol_rel", "1e-6", "NLopt relative tolerance on the unknowns"));
-  t.push_back(positive("mpc", "ftol_rel", "1e-10", "NLopt relative tolerance on the cost"));
-  t.push_back(integer("mpc", "max_evaluations", "1000", "evaluations per solve", 1, 1000000));
+  t.push_back(
+      number("mpc", "xtol_rel", "1e-6", "NLopt relative tolerance on the unknowns", 1e-15, 1));
+  t.push_back(number("mpc", "ftol_rel", "1e-10", "NLopt relative tolerance on the cost", 1e-15, 1));
+  t.push_back(integer("mpc", "max_evaluations", "1000", "evaluations per solve", 1, 10000));
   t.push_back(number("mpc", "max_solve_time_s", "0",
                      "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)",
-                     0));
+                     0, 60));
   t.push_back(boolean("mpc", "warm_start", "true", "start from the shifted previous plan"));
   t.push_back(choice("mpc", "integration", "euler",
                      "unicycle prediction: euler (eq. 1) or "
@@ -251,7 +290,8 @@ void addDisturbance(std::vector<OptionDef>& t) {
                      "where d enters: velocity (applied (v, w) = u + B_u d) or error_state "
                      "(paper eq. 7: e and theta_e change by d; polar model)",
                      {"velocity", "error_state"}));
-  t.push_back(vec("disturbance", "b_u", "[1 1]", "velocity channel input vector B_u", 2));
+  t.push_back(bounded(vec("disturbance", "b_u", "[1 1]", "velocity channel input vector B_u", 2),
+                      -100, 100));
   t.push_back(boolean("disturbance", "allow_unstable", "false",
                       "accept blocks with spectral radius > 1 (they grow without bound)"));
   t.push_back(number("disturbance", "pose_noise_xy_m", "0",
@@ -268,10 +308,12 @@ void addObserver(std::vector<OptionDef>& t) {
                      "kalman: time-varying Riccati gain; fixed: pole placement (constant H)",
                      {"kalman", "fixed"}));
   t.push_back(number("observer", "process_std", "1e-3",
-                     "per-step std. deviation of the harmonic-state process noise", 0));
-  t.push_back(positive("observer", "measurement_std", "1e-3",
-                       "std. deviation of the one-step prediction error (innovation noise)"));
-  t.push_back(positive("observer", "initial_std", "1", "prior std. deviation of every zeta entry"));
+                     "per-step std. deviation of the harmonic-state process noise", 0, 10));
+  t.push_back(number("observer", "measurement_std", "1e-3",
+                     "std. deviation of the one-step prediction error (innovation noise)", 1e-9,
+                     10));
+  t.push_back(number("observer", "initial_std", "1", "prior std. deviation of every zeta entry",
+                     1e-9, 1e3));
   t.push_back(number("observer", "pole_radius", "0.9", "fixed gain: radius of the placed poles", 0,
                      1, true));
   t.push_back(number("observer", "min_abs_cos", "0.2",
@@ -283,54 +325,66 @@ void addUavMission(std::vector<OptionDef>& t) {
   t.push_back(choice("uav", "mission", "circle",
                      "flight after take-off and hover: circle, figure8, waypoints or hover",
                      {"circle", "figure8", "waypoints", "hover"}));
-  t.push_back(positive("uav", "altitude_m", "1.5", "flight altitude [m]"));
-  t.push_back(positive("uav", "climb_rate_mps", "0.5", "take-off climb speed [m/s]"));
-  t.push_back(number("uav", "hover_s", "3", "hover at altitude before the pattern [s]", 0));
-  t.push_back(number("uav", "center_x", "0", "circle / figure-8 centre x [m]"));
-  t.push_back(number("uav", "center_y", "0.8", "circle / figure-8 centre y [m]"));
-  t.push_back(positive("uav", "radius_m", "0.8", "circle radius [m]"));
-  t.push_back(positive("uav", "speed_mps", "0.3", "circle speed / waypoint cruise speed [m/s]"));
-  t.push_back(positive("uav", "laps", "10", "circle / figure-8 laps"));
-  t.push_back(positive("uav", "max_accel_mps2", "0.5", "set-point acceleration bound [m/s^2]"));
-  t.push_back(positive("uav", "half_width_m", "1.0", "figure-8 half width [m]"));
-  t.push_back(positive("uav", "period_s", "30", "figure-8 period [s]"));
+  t.push_back(number("uav", "altitude_m", "1.5", "flight altitude [m]", 1e-2, 1000));
+  t.push_back(number("uav", "climb_rate_mps", "0.5", "take-off climb speed [m/s]", 1e-2, 100));
+  t.push_back(number("uav", "hover_s", "3", "hover at altitude before the pattern [s]", 0, 1e5));
+  t.push_back(
+      number("uav", "center_x", "0", "circle / figure-8 centre x [m]", -kMaxCoord, kMaxCoord));
+  t.push_back(
+      number("uav", "center_y", "0.8", "circle / figure-8 centre y [m]", -kMaxCoord, kMaxCoord));
+  t.push_back(number("uav", "radius_m", "0.8", "circle radius [m]", 1e-2, 1e6));
+  t.push_back(
+      number("uav", "speed_mps", "0.3", "circle speed / waypoint cruise speed [m/s]", 1e-2, 100));
+  t.push_back(number("uav", "laps", "10", "circle / figure-8 laps", 1e-2, 1e4));
+  t.push_back(
+      number("uav", "max_accel_mps2", "0.5", "set-point acceleration bound [m/s^2]", 1e-2, 100));
+  t.push_back(number("uav", "half_width_m", "1.0", "figure-8 half width [m]", 1e-2, 1e6));
+  t.push_back(number("uav", "period_s", "30", "figure-8 period [s]", 0.1, 1e6));
   OptionDef wp = mat("uav", "waypoints", "[1 0 1.5; 1 1 1.5; 0 1 1.5; 0 0 1.5]",
                      "waypoints, one row x y z [m] each", 0, 3);
+  wp.min = -kMaxCoord;
+  wp.max = kMaxCoord;
   t.push_back(wp);
-  t.push_back(number("uav", "dwell_s", "0", "hover at each waypoint [s]", 0));
+  t.push_back(number("uav", "dwell_s", "0", "hover at each waypoint [s]", 0, 1e5));
 }
 
 void addUavAirframe(std::vector<OptionDef>& t) {
-  t.push_back(positive("uav", "mass_kg", "1.2", "quadrotor mass [kg]"));
+  t.push_back(number("uav", "mass_kg", "1.2", "quadrotor mass [kg]", 1e-2, 1000));
   t.push_back(
       number("uav", "max_tilt_deg", "25", "tilt limit of the attitude set point [deg]", 1, 80));
-  t.push_back(positive("uav", "integration_rate_hz", "500", "RK4 rate of the flight model [Hz]"));
-  t.push_back(positive("uav", "output_rate_hz", "50",
-                       "rate of the logged flight, the reference samples [Hz] (divides the "
-                       "integration rate)"));
+  t.push_back(
+      number("uav", "integration_rate_hz", "500", "RK4 rate of the flight model [Hz]", 10, 1e4));
+  t.push_back(number("uav", "output_rate_hz", "50",
+                     "rate of the logged flight, the reference samples [Hz] (divides the "
+                     "integration rate)",
+                     1, 1000));
   t.push_back(
       choice("uav", "yaw", "fixed", "yaw: fixed (0) or face_travel", {"fixed", "face_travel"}));
   t.push_back(mat("uav", "wind_amplitude_n", "[0 0 0]",
                   "harmonic wind force amplitudes [N]: one row x y z per harmonic", 0, 3));
+  t.back().min = -100;
+  t.back().max = 100;
   t.push_back(vec("uav", "wind_omega_radps", "[0.5]",
                   "harmonic wind frequencies [rad/s], one per row of wind_amplitude_n", 0));
   t.back().min = 0;
+  t.back().max = 1e4;
   t.push_back(vec("uav", "wind_noise_std_n", "[0 0 0]", "white wind force std per axis [N]", 3));
   t.back().min = 0;
+  t.back().max = 100;
 }
 
 void addController(std::vector<OptionDef>& t) {
   t.push_back(choice("controller", "type", "kanayama",
                      "feedback law: kanayama (baseline) or mpc (relaxing-factor MPC, eqs. 22-31)",
                      {"kanayama", "mpc"}));
-  t.push_back(number("kanayama", "kx", "2", "longitudinal gain [1/s]", 0));
-  t.push_back(number("kanayama", "ky", "60", "lateral gain [1/m^2]", 0));
-  t.push_back(number("kanayama", "ktheta", "6", "heading gain [1/m]", 0));
+  t.push_back(number("kanayama", "kx", "2", "longitudinal gain [1/s]", 0, 1e4));
+  t.push_back(number("kanayama", "ky", "60", "lateral gain [1/m^2]", 0, 1e4));
+  t.push_back(number("kanayama", "ktheta", "6", "heading gain [1/m]", 0, 1e4));
 }
 
 void addOutputs(std::vector<OptionDef>& t) {
   t.push_back(number("metrics", "steady_state_start_s", "30",
-                     "start of the steady-state window for the *_ss metrics [s]", 0));
+                     "start of the steady-state window for the *_ss metrics [s]", 0, 36000));
   t.push_back(boolean("metrics", "compare_without_compensation", "false",
                       "also run without the observer (same disturbance) and report both"));
   t.push_back(boolean("output", "rawlog", "true", "write run.rawlog (MRPT observations-only)"));

@@ -13,8 +13,30 @@ namespace {
 // `sigma_s`). The Gaussian weights change smoothly as samples enter and leave (a box window makes
 // steps, i.e. speed spikes), and the local-linear fit removes the lag a plain weighted mean has
 // where the sampling is irregular (a gap on one side).
+// Kernel evaluations smooth() may spend (about a second): the window holds every sample within
+// 4 sigma, so a wide sigma over a densely sampled path would otherwise cost n^2.
+constexpr double kMaxSmoothingWork = 2e8;
+
+void checkSmoothingWork(const std::vector<TimedPosition>& in, double sigma_s) {
+  double work = 0.0;
+  size_t lo = 0, hi = 0;
+  for (size_t i = 0; i < in.size(); ++i) {
+    while (in[lo].t < in[i].t - 4 * sigma_s) ++lo;
+    while (hi < in.size() && in[hi].t <= in[i].t + 4 * sigma_s) ++hi;
+    work += static_cast<double>(hi - lo);
+  }
+  if (work > kMaxSmoothingWork) {
+    std::ostringstream o;
+    o << "smoothing_s = " << sigma_s << " s averages " << work / static_cast<double>(in.size())
+      << " samples per point over " << in.size() << " samples (" << work
+      << " kernel evaluations, at most " << kMaxSmoothingWork << "): lower reference.smoothing_s";
+    throw std::invalid_argument(o.str());
+  }
+}
+
 std::vector<TimedPosition> smooth(const std::vector<TimedPosition>& in, double sigma_s) {
   if (sigma_s <= 0.0) return in;
+  checkSmoothingWork(in, sigma_s);
   std::vector<TimedPosition> out(in.size());
   size_t lo = 0;
   for (size_t i = 0; i < in.size(); ++i) {
@@ -154,10 +176,11 @@ ReferenceSample SampledReference::at(double t) const {
 }
 
 FeasibilityReport SampledReference::checkFeasibility(double v_max, double w_max, double a_max,
-                                                     double dt) const {
+                                                     double dt, double until_s) const {
   FeasibilityReport r;
   double v_prev = at(0.0).v;
-  for (double t = 0.0; t <= duration() + 1e-12; t += dt) {
+  const double end = std::min(duration(), until_s);
+  for (double t = 0.0; t <= end + 1e-12; t += dt) {
     const ReferenceSample s = at(t);
     const double a = std::abs(s.v - v_prev) / dt;
     v_prev = s.v;

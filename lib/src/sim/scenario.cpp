@@ -90,7 +90,8 @@ namespace {
 void checkRecordedFeasibility(const Config& c, SampledReference& ref, Scenario& s) {
   const double v_max = s.plant.v_max, w_max = s.plant.w_max, a_max = c.getDouble("robot", "a_max");
   const double dt = s.loop.period_s;
-  FeasibilityReport r = ref.checkFeasibility(v_max, w_max, a_max, dt);
+  const double until = s.loop.duration_s;
+  FeasibilityReport r = ref.checkFeasibility(v_max, w_max, a_max, dt, until);
   if (!r.feasible() && c.getBool("reference", "retime_to_limits")) {
     const double factor = std::max({1.0, r.peak_speed / v_max, r.peak_turn_rate / w_max,
                                     std::sqrt(r.peak_accel / a_max)}) *
@@ -98,7 +99,7 @@ void checkRecordedFeasibility(const Config& c, SampledReference& ref, Scenario& 
     ref.retime(factor);
     s.warnings.push_back("reference " + r.summary() + "; slowed down by a factor " +
                          std::to_string(factor) + " (reference.retime_to_limits)");
-    r = ref.checkFeasibility(v_max, w_max, a_max, dt);
+    r = ref.checkFeasibility(v_max, w_max, a_max, dt, until);
   }
   if (!r.feasible()) s.warnings.push_back("reference " + r.summary());
   s.feasibility = r;
@@ -112,6 +113,12 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
   s.loop.duration_s = c.getDouble("simulation", "duration_s");
   if (s.loop.duration_s < s.loop.period_s) {
     throw ConfigError(c.source() + " [simulation] duration_s must be at least period_s");
+  }
+  if (s.loop.duration_s / s.loop.period_s > kMaxSimulationSteps) {
+    throw ConfigError(c.source() + " [simulation] duration_s / period_s = " +
+                      std::to_string(std::llround(s.loop.duration_s / s.loop.period_s)) +
+                      " control steps, more than " + std::to_string(kMaxSimulationSteps) +
+                      " (they bound a run's time and memory)");
   }
   s.loop.broadcast.rate_hz = c.getDouble("reference", "broadcast_rate_hz");
   s.loop.broadcast.latency_s = c.getDouble("reference", "broadcast_latency_s");

@@ -2,6 +2,7 @@
 // it into an AMR reference (sec. 2.1, eq. 2).
 #include <cmath>
 
+#include "agtrack/io/path_loader.hpp"
 #include "agtrack/sim/scenario.hpp"
 #include "agtrack/uav/flight.hpp"
 
@@ -85,10 +86,16 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
     throw ConfigError(c.source() + " [uav] output_rate_hz = " + std::to_string(output) +
                       ": must divide integration_rate_hz = " + std::to_string(integration));
   }
+  // Fly past the end of the run so the MPC preview (up to a few seconds) stays defined.
+  const double duration = c.getDouble("simulation", "duration_s") + 10.0;
+  if (duration * output > static_cast<double>(kMaxPathSamples)) {
+    throw ConfigError(c.source() + " [uav] output_rate_hz = " + std::to_string(output) +
+                      " over (simulation.duration_s + 10 s) logs " +
+                      std::to_string(std::llround(duration * output)) + " samples, more than " +
+                      std::to_string(kMaxPathSamples) + ": lower the rate or the duration");
+  }
   try {
     const Mission mission = missionFromConfig(c);
-    // Fly past the end of the run so the MPC preview (up to a few seconds) stays defined.
-    const double duration = c.getDouble("simulation", "duration_s") + 10.0;
     const FlightLog log = simulateFlight(mission, flightOptionsFromConfig(c, duration));
     if (mission.duration() < c.getDouble("simulation", "duration_s")) {
       warnings.push_back("the UAV mission ends at t = " + std::to_string(mission.duration()) +

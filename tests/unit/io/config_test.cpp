@@ -67,7 +67,7 @@ TEST(Config, NonIntegerForAnIntegerIsRejected) {
 
 TEST(Config, OutOfRangeNamesTheExpectedRange) {
   expectConfigError([] { load("[simulation]\nperiod_s = 0\n"); },
-                    {"period_s", "out of range", "> 0"});
+                    {"period_s", "out of range", "in [0.001, 1]"});
   expectConfigError([] { load("[robot]\ndelay_s = 11\n"); }, {"delay_s", "in [0, 10]"});
 }
 
@@ -140,6 +140,25 @@ TEST(ValueParsers, EmptyAndDegenerateLiteralsAreErrorsNotCrashes) {
   test::expectThrowWith<ConfigError>([] { parseMatrix("[[1 0; 0 1]]", "m"); }, {"bracket"});
   for (const char* text : {"1,,2", ",1", "1,", "[1 , , 2]"}) {
     test::expectThrowWith<ConfigError>([&] { parseVector(text, "v"); }, {"empty entry"});
+  }
+}
+
+// Every number a user can type derives a count, a scale or a state: an unbounded one can make a
+// run hang, exhaust memory or end in non-finite results, so the registry bounds them all.
+TEST(OptionTable, EveryNumberHasAFiniteRange) {
+  for (const auto& d : optionDefinitions()) {
+    const bool numeric = d.kind == OptionKind::kDouble || d.kind == OptionKind::kInt ||
+                         d.kind == OptionKind::kVector || d.kind == OptionKind::kMatrix;
+    if (!numeric) continue;
+    EXPECT_TRUE(std::isfinite(d.min) && std::isfinite(d.max))
+        << d.section << "." << d.key << ": " << describeExpected(d);
+  }
+}
+
+TEST(OptionTable, EveryDefaultIsInItsRange) {
+  for (const auto& d : optionDefinitions()) {
+    EXPECT_NO_THROW(load("[" + d.section + "]\n" + d.key + " = " + d.default_value + "\n"))
+        << d.section << "." << d.key << " = " << d.default_value;
   }
 }
 

@@ -2,6 +2,7 @@
 // A reference built from timestamped positions (a recorded path, a UAV flight): heading, speed
 // and turn rate are derived so that the result satisfies eq. 2.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,11 @@ class SampledReference final : public Reference {
   std::string describe() const override { return description_; }
   /// Uniformly slows the reference down by `factor` >= 1 (time t maps to t * factor).
   void retime(double factor);
-  /// Checks the derived reference every `dt` seconds against the limits.
-  FeasibilityReport checkFeasibility(double v_max, double w_max, double a_max, double dt) const;
+  /// Checks the derived reference every `dt` seconds from 0 to the end of the path or to
+  /// `until_s`, whichever comes first (a run uses no more: the check stays as cheap as the run).
+  FeasibilityReport checkFeasibility(
+      double v_max, double w_max, double a_max, double dt,
+      double until_s = std::numeric_limits<double>::infinity()) const;
   size_t size() const { return samples_.size(); }
 
  private:

@@ -18,6 +18,10 @@
 
 namespace agtrack {
 
+/// Most control steps (duration_s / period_s) a run may take: about 0.7 GB of records and
+/// outputs at this size.
+inline constexpr long kMaxSimulationSteps = 200000;
+
 struct Scenario {
   LoopOptions loop;
   PlantOptions plant;
