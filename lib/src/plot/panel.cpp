@@ -114,8 +114,8 @@ bool drawNotes(const Axes& axes, cv::Mat& plot) {
   }
   const std::size_t skipped = axes.nonFiniteCount();
   if (skipped == 0) return false;
-  const std::string note =
-      std::to_string(skipped) + " non-finite sample" + (skipped == 1 ? "" : "s") + " skipped";
+  const std::string note = std::to_string(skipped) + " non-finite sample" +
+                           (skipped == 1 ? "" : "s") + " skipped" + " (NaN, inf or beyond 1e15)";
   const cv::Size size = textSize(note, kNoteFont);
   const cv::Point2d anchor(kPad, plot.rows - kPad);
   cv::rectangle(

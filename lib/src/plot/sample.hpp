@@ -8,9 +8,16 @@
 
 namespace agtrack::plot_detail {
 
-/// True when every coordinate of sample `i` of `s` is finite (z only for 3-D series).
+/// Largest magnitude drawn. Beyond it, spans, paddings and equal-aspect extents would overflow
+/// (1e308 - -1e308 = inf) and tick labels lose all meaning, so such a value is skipped like NaN.
+inline constexpr double kMaxDrawnMagnitude = 1e15;
+
+/// Finite and within kMaxDrawnMagnitude.
+inline bool drawable(double v) { return std::abs(v) <= kMaxDrawnMagnitude; }
+
+/// True when every coordinate of sample `i` of `s` is drawable (z only for 3-D series).
 inline bool finiteSample(const Series& s, std::size_t i) {
-  return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (s.z.empty() || std::isfinite(s.z[i]));
+  return drawable(s.x[i]) && drawable(s.y[i]) && (s.z.empty() || drawable(s.z[i]));
 }
 
 }  // namespace agtrack::plot_detail

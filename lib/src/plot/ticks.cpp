@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sample.hpp"
+
 namespace agtrack {
 namespace {
 
@@ -54,7 +56,7 @@ std::pair<double, double> dataRange(const std::vector<double>& values) {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (const double v : values) {
-    if (!std::isfinite(v)) continue;
+    if (!plot_detail::drawable(v)) continue;
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }

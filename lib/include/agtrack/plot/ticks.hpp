@@ -8,7 +8,8 @@
 
 namespace agtrack {
 
-/// Finite minimum and maximum of `values`; NaN and +-inf entries are ignored. With no finite
+/// Minimum and maximum of the drawable `values`: NaN, +-inf and magnitudes beyond 1e15 (which
+/// no axis can show) are ignored. With no finite
 /// entry the result is the empty range {+inf, -inf} (lo > hi), which merges correctly with
 /// std::min/std::max when several series are combined.
 std::pair<double, double> dataRange(const std::vector<double>& values);
