@@ -1,4 +1,10 @@
 file(GLOB_RECURSE AGTRACK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# The allocation hooks replace global operator new and aligned_alloc; they go into executables
+# that read untrusted rawlogs (the app, the fuzz targets), not into the library (see
+# src/io/allocation_cap.hpp).
+set(AGTRACK_HOOK_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/io/allocation_hooks.cpp
+                         ${CMAKE_CURRENT_SOURCE_DIR}/src/io/aligned_alloc_hook.cpp)
+list(REMOVE_ITEM AGTRACK_SOURCES ${AGTRACK_HOOK_SOURCES})
 
 # config/default.ini is compiled in, so `agtrack run` works without a config argument and the
 # embedded default can never drift from the shipped file.
@@ -21,3 +27,7 @@ target_link_libraries(agtrack
           mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
           mrpt::system)
 target_include_directories(agtrack SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+add_library(agtrack_allocation_hooks OBJECT ${AGTRACK_HOOK_SOURCES})
+target_include_directories(agtrack_allocation_hooks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(agtrack_allocation_hooks PRIVATE agtrack_warnings)

@@ -4,20 +4,19 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include "agtrack/io/path_loader.hpp"
+#include "allocation_cap.hpp"
+#include "error_text.hpp"
 #include "input_file.hpp"
 
 namespace agtrack {
 
 namespace {
 
-// MRPT exceptions carry a banner, "Message: ...", a location and a backtrace: keep the message.
-std::string mrptMessage(const std::string& s) {
-  const auto m = s.find("Message:");
-  const std::string line = m == std::string::npos ? s : s.substr(m + 8);
-  const auto b = line.find_first_not_of(' ');
-  const std::string rest = b == std::string::npos ? line : line.substr(b);
-  return rest.substr(0, rest.find('\n'));
-}
+// Largest single buffer one entry may need: a megapixel image or point cloud is a few tens of
+// MiB; a corrupt length asks for gigabytes.
+constexpr std::size_t kMaxRawlogAllocation = std::size_t{256} << 20;
+constexpr std::uint64_t kMaxRawlogDecodedBytes = std::uint64_t{8} << 30;
+constexpr std::size_t kMaxRawlogEntries = 20000000;
 
 }  // namespace
 
@@ -30,18 +29,32 @@ void forEachRawlogEntry(
   auto archive = mrpt::serialization::archiveFrom(file);
   for (size_t entry = 0;; ++entry) {
     const uint64_t start = file.getPosition();
+    const std::string where = path + ": rawlog entry " + std::to_string(entry);
+    if (start > kMaxRawlogDecodedBytes) {
+      throw DataError(where + ": more than " + describeBytes(kMaxRawlogDecodedBytes) +
+                      " of decompressed data (a compressed bomb?)");
+    }
+    if (entry >= kMaxRawlogEntries) {
+      throw DataError(where + ": more than " + std::to_string(kMaxRawlogEntries) + " entries");
+    }
     mrpt::serialization::CSerializable::Ptr obj;
+    AllocationCap cap(kMaxRawlogAllocation);
     try {
       obj = archive.ReadObject();
     } catch (const mrpt::serialization::CExceptionEOF&) {
       if (file.getPosition() == start) return;  // clean end between entries
-      throw DataError(path + ": rawlog entry " + std::to_string(entry) +
-                      " is truncated (file ends inside it)");
+      throw DataError(where + " is truncated (file ends inside it)");
     } catch (const std::exception& e) {
-      throw DataError(path + ": rawlog entry " + std::to_string(entry) +
-                      " cannot be read (corrupt or truncated file): " + mrptMessage(e.what()));
+      if (cap.refused() > 0) {
+        throw DataError(where + " is corrupt: a length field asks for " +
+                        describeBytes(cap.refused()) + " (more than " +
+                        describeBytes(kMaxRawlogAllocation) + " in one piece)");
+      }
+      throw DataError(where +
+                      " cannot be read (corrupt or truncated file): " + errorMessageOnly(e.what()));
     }
-    if (obj) visit(obj, entry);
+    if (!obj) throw DataError(where + " is an empty (null) object: corrupt file");
+    visit(obj, entry);
   }
 }
 
