@@ -15,6 +15,7 @@
 #include "agtrack/sim/scenario.hpp"
 #include "cli_args.hpp"
 #include "experiments.hpp"
+#include "io/error_text.hpp"
 
 namespace agtrack {
 
@@ -39,6 +40,9 @@ int runCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
   auto loading = [&](size_t entries) {
     if (!ra.quiet) err << "agtrack: reading the reference: " << entries << " entries\n";
   };
+  // Held until the outputs are complete: a second run into the folder fails at once, and an
+  // older finished run there loses its marker before this one starts.
+  const RunFolderLock folder(out_dir);
   RunOutcome run = runScenario(config, progress, loading);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& w : run.warnings) err << "agtrack: warning: " << w << "\n";
@@ -124,6 +128,11 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
   try {
     if (args.empty()) throw UsageError("missing command (see agtrack --help)");
     const std::string& cmd = args[0];
+    const bool bare = cmd == "--help" || cmd == "-h" || cmd == "help" || cmd == "--version" ||
+                      cmd == "options" || cmd == "columns";
+    if (bare && args.size() > 1) {
+      throw UsageError("'" + cmd + "' takes no arguments, got '" + args[1] + "'");
+    }
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       out << helpText();
       return kExitOk;
@@ -155,11 +164,18 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
   } catch (const DataError& e) {
     err << "agtrack: input data error: " << e.what() << "\n";
     return kExitUsage;
-  } catch (const std::invalid_argument& e) {
-    err << "agtrack: invalid setting: " << e.what() << "\n";
+  } catch (const OutputFolderBusy& e) {
+    err << "agtrack: output folder in use: " << e.what() << "\n";
     return kExitUsage;
+  } catch (const std::invalid_argument& e) {
+    err << "agtrack: invalid setting: " << errorMessageOnly(e.what()) << "\n";
+    return kExitUsage;
+  } catch (const std::bad_alloc&) {
+    err << "agtrack: error: out of memory\n";
+    return kExitRuntime;
   } catch (const std::exception& e) {
-    err << "agtrack: error: " << e.what() << "\n";
+    // Third-party (MRPT) exceptions end here too: their message, without the call-stack dump.
+    err << "agtrack: error: " << errorMessageOnly(e.what()) << "\n";
     return kExitRuntime;
   }
 }

@@ -30,6 +30,7 @@ CommandArgs parseCommandArgs(const std::vector<std::string>& args, const std::st
       r.overrides.push_back(take());
     } else if (a == "--out") {
       r.out_dir = take();
+      if (trimBlanks(r.out_dir).empty()) throw UsageError("--out needs a folder name, got ''");
     } else if (a == "--quiet" || a == "-q") {
       r.quiet = true;
     } else if (value_options.count(a)) {

@@ -1,6 +1,13 @@
 #include "agtrack/io/run_output.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -158,9 +165,52 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   if (ec) throw std::runtime_error(path + ": cannot rename from " + tmp + ": " + ec.message());
 }
 
+RunFolderLock::RunFolderLock(const std::string& out_dir) {
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create output folder: " + ec.message());
+  const std::string lock = (fs::path(out_dir) / kRunFolderLockName).string();
+  fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw std::runtime_error(lock + ": cannot create lock file: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int e = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (e == EWOULDBLOCK) {
+      throw OutputFolderBusy(out_dir + ": another agtrack run is writing into this folder (lock " +
+                             lock + "); wait for it or choose another --out");
+    }
+    throw std::runtime_error(lock + ": cannot lock: " + std::strerror(e));
+  }
+  fs::remove(fs::path(out_dir) / "metrics.json", ec);
+  if (ec) {
+    ::close(fd_);
+    throw std::runtime_error(out_dir +
+                             "/metrics.json: cannot remove the old run's marker: " + ec.message());
+  }
+}
+
+RunFolderLock::~RunFolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock; the empty file stays
+}
+
+void requireFiniteMetrics(const Metrics& metrics) {
+  std::string bad;
+  for (const auto& [name, value] : metrics.values()) {
+    if (!std::isfinite(value))
+      bad += (bad.empty() ? "" : ", ") + name + " = " + std::to_string(value);
+  }
+  if (!bad.empty()) {
+    throw std::runtime_error("the run produced non-finite metrics (" + bad +
+                             "): the simulation diverged; no outputs written");
+  }
+}
+
 void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& records,
                      const Metrics& metrics, const std::string& effective_ini, bool write_rawlog,
                      bool write_plots) {
+  requireFiniteMetrics(metrics);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create output folder: " + ec.message());

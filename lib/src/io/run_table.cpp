@@ -178,6 +178,9 @@ RunTable readRun(const std::string& dir_or_file) {
     }
   } else if (!fs::exists(p, ec)) {
     throw DataError(dir_or_file + ": no such file or folder");
+  } else {
+    checkInputFile(dir_or_file, "a run folder, run.csv or run.rawlog", kMaxRawlogBytes,
+                   InputKind::kData);
   }
   const std::string ext = file.extension().string();
   RunTable table;

@@ -2,6 +2,7 @@
 // Writing a run's outputs: run.csv, run.rawlog, metrics.json, config.ini.
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,10 +40,40 @@ std::string renderCsv(const std::vector<StepRecord>& records);
 
 /// Writes the run into `out_dir` (created if missing): config.ini, run.csv, run.rawlog (when
 /// asked), the plots under plots/ (when asked) and metrics.json last. Throws std::runtime_error
-/// naming the file. `effective_ini` goes into config.ini and into the rawlog comment.
+/// naming the file, and before writing anything when a metric is not finite (a run that
+/// diverged is no result). `effective_ini` goes into config.ini and into the rawlog comment.
 void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& records,
                      const Metrics& metrics, const std::string& effective_ini, bool write_rawlog,
                      bool write_plots = false);
+
+/// A second agtrack run already holds the output folder.
+class OutputFolderBusy : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Exclusive use of a run folder for as long as it lives: creates `out_dir` if missing, takes
+/// an exclusive lock on `out_dir`/.agtrack.lock (the kernel drops it when the process ends, even
+/// on a kill, so it never goes stale), and removes the finished-run marker metrics.json of an
+/// earlier run, so a run that fails or is killed never leaves the folder looking finished.
+/// Throws OutputFolderBusy when another process holds the lock, std::runtime_error when the
+/// folder cannot be made.
+class RunFolderLock {
+ public:
+  explicit RunFolderLock(const std::string& out_dir);
+  ~RunFolderLock();
+  RunFolderLock(const RunFolderLock&) = delete;
+  RunFolderLock& operator=(const RunFolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Name of the lock file in a run folder.
+inline constexpr const char* kRunFolderLockName = ".agtrack.lock";
+
+/// Throws std::runtime_error naming every metric that is NaN or infinite.
+void requireFiniteMetrics(const Metrics& metrics);
 
 /// Writes `records` as an MRPT observations-only rawlog (see doc/outputs.md for the labels).
 void writeRunRawlog(const std::string& path, const std::vector<StepRecord>& records,
