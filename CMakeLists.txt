@@ -11,6 +11,24 @@ endif()
 option(AGTRACK_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(AGTRACK_BUILD_TESTS "Build unit and scenario tests" ON)
 option(AGTRACK_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+option(AGTRACK_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AGTRACK_FUZZ "Also build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+
+# Sanitizers apply to every target (library, app, tests) so that the whole ctest runs under them;
+# an undefined-behaviour report aborts instead of printing and going on.
+if(AGTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_compile_definitions(AGTRACK_SANITIZE=1)
+endif()
+if(AGTRACK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AGTRACK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation for the fuzzers' feedback; the fuzz executables add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Warnings apply to our own targets only (see agtrack_warnings below).
 add_library(agtrack_warnings INTERFACE)

@@ -53,3 +53,30 @@ if(AGTRACK_BUILD_TESTS)
              COMMAND ${CLANG_FORMAT} --dry-run --Werror ${format_sources})
   endif()
 endif()
+
+# The bad-input corpus (bad_input/cases.txt) and the output-folder races and kills: the agtrack
+# executable run as a child process under a time and memory limit.
+if(AGTRACK_BUILD_TESTS)
+  agtrack_test_target(agtrack_bad_input_tests ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.cpp)
+endif()
+
+# Fuzz targets (tests/fuzz): each replays its seed corpus and regression inputs under ctest in
+# every build; with AGTRACK_FUZZ (clang) each is also a libFuzzer executable fuzz_<target>.
+set(AGTRACK_FUZZ_EXTRA_SEEDS_ini ${PROJECT_SOURCE_DIR}/config)  # the shipped configs seed it too
+if(AGTRACK_BUILD_TESTS)
+  foreach(target ini literal text_path rawlog)
+    add_executable(fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+    target_link_libraries(fuzz_replay_${target} PRIVATE agtrack agtrack_allocation_hooks
+                                                        agtrack_warnings)
+    add_test(NAME Fuzz.${target}.ReplaysCorpusAndRegressions
+             COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+                     ${AGTRACK_FUZZ_EXTRA_SEEDS_${target}}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
+    if(AGTRACK_FUZZ)
+      add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+      target_link_libraries(fuzz_${target} PRIVATE agtrack agtrack_allocation_hooks
+                                                   agtrack_warnings)
+      target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    endif()
+  endforeach()
+endif()

@@ -92,6 +92,11 @@ std::string expand(const IniParser& p, const std::string& text) {
     }
     i = end;
   }
+  // Only concatenation can form a new "${" here; it would not load back from the effective
+  // config (which holds expanded values), so it is refused.
+  if (out.find("${") != std::string::npos) {
+    p.fail("'" + text + "' expands to text containing '${', which is not a variable reference");
+  }
   return out;
 }
 

@@ -94,8 +94,12 @@ void checkPathSamples(LoadedPath& path, const std::string& source, double max_ga
 }
 
 LoadedPath loadTextPath(const std::string& path, const PathLoadOptions& options) {
-  const std::string text =
-      readInputFile(path, "a text path file", kMaxTextPathBytes, InputKind::kData);
+  return parseTextPath(readInputFile(path, "a text path file", kMaxTextPathBytes, InputKind::kData),
+                       path, options);
+}
+
+LoadedPath parseTextPath(const std::string& text, const std::string& path,
+                         const PathLoadOptions& options) {
   LoadedPath out;
   int columns = 0;
   size_t lineno = 0;

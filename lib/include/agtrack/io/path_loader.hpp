@@ -43,6 +43,9 @@ struct LoadedPath {
 /// most 64 MiB. Throws DataError naming the file and line for non-numeric, NaN, wrong column
 /// count, out-of-range values (|x|, |y| <= 1e7 m, |t| <= 1e10 s), backwards time or gaps.
 LoadedPath loadTextPath(const std::string& path, const PathLoadOptions& options);
+/// The same for text already in memory; `source` names it in messages.
+LoadedPath parseTextPath(const std::string& text, const std::string& source,
+                         const PathLoadOptions& options);
 
 /// Rawlog: observations-only (CObservationRobotPose or CObservationOdometry selected by label)
 /// or SF format (CActionRobotMovement2D odometry increments composed into a path). Streams the
