@@ -62,7 +62,7 @@ HarmonicObserver::HarmonicObserver(const Exosystem& model, int output_dim, Obser
   Lt_ = Eigen::MatrixXd::Zero(m_, n);
   S_ = Eigen::MatrixXd::Zero(m_, m_);
   ZP_ = Eigen::MatrixXd::Zero(n, n);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(m_);
+  llt_.compute(Eigen::MatrixXd::Identity(m_, m_));  // sizes the workspace and sets its status
   innovation_ = Eigen::VectorXd::Zero(m_);
   next_ = Eigen::VectorXd::Zero(n);
   if (options_.gain == ObserverOptions::Gain::kFixed) {
@@ -126,7 +126,7 @@ void HarmonicObserver::riccatiGain(const Eigen::Ref<const Eigen::MatrixXd>& H) {
   K_.noalias() = Z_ * PCt_;
   // L = K S^-1, solved as S L' = K' (S is symmetric).
   Lt_ = K_.transpose();
-  llt_.solveInPlace(Lt_);
+  if (Lt_.cols() > 0) llt_.solveInPlace(Lt_);  // Eigen binds a null reference for 0 columns
   L_ = Lt_.transpose();
   // P <- Z P Z' + Q - L S L', and L S L' = L K'.
   ZP_.noalias() = Z_ * P_;

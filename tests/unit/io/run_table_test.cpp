@@ -1,6 +1,7 @@
 #include "agtrack/io/run_table.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -15,6 +16,12 @@ namespace agtrack {
 namespace fs = std::filesystem;
 namespace {
 
+// This process's scratch folder: ctest runs the tests of this file in parallel processes, which
+// must not share (and delete) each other's files.
+fs::path scratchRoot() {
+  return fs::temp_directory_path() / ("agtrack_run_table_test_" + std::to_string(::getpid()));
+}
+
 // One short closed-loop run written with the real writer, shared by the tests (the simulation
 // is the slow part).
 struct WrittenRun {
@@ -28,7 +35,7 @@ const WrittenRun& writtenRun() {
     c.set("simulation.duration_s=3");
     c.set("metrics.steady_state_start_s=1");
     const RunOutcome run = runScenario(c);
-    WrittenRun w{run.records, fs::temp_directory_path() / "agtrack_run_table_test" / "sim_run"};
+    WrittenRun w{run.records, scratchRoot() / "sim_run"};
     fs::remove_all(w.dir);
     writeRunOutputs(w.dir.string(), run.records, run.metrics, c.effectiveIni(), true);
     return w;
@@ -37,7 +44,7 @@ const WrittenRun& writtenRun() {
 }
 
 fs::path writeFile(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "agtrack_run_table_test" / "files";
+  const fs::path dir = scratchRoot() / "files";
   fs::create_directories(dir);
   std::ofstream(dir / name, std::ios::binary) << text;
   return dir / name;
@@ -135,7 +142,7 @@ TEST(RunTable, ReadRunPrefersTheCsvAndReadsLimitsFromConfigIni) {
 }
 
 TEST(RunTable, ReadRunFallsBackToTheRawlogWhenTheFolderHasNoCsv) {
-  const fs::path dir = fs::temp_directory_path() / "agtrack_run_table_test" / "rawlog_only";
+  const fs::path dir = scratchRoot() / "rawlog_only";
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::copy_file(writtenRun().dir / "run.rawlog", dir / "run.rawlog");
@@ -149,7 +156,7 @@ TEST(RunTable, ReadRunFallsBackToTheRawlogWhenTheFolderHasNoCsv) {
 TEST(RunTable, ReadRunRejectsMissingPathsEmptyFoldersAndUnknownFiles) {
   expectDataError([] { readRun("/nonexistent/agtrack/run"); },
                   {"/nonexistent/agtrack/run", "no such file"});
-  const fs::path empty = fs::temp_directory_path() / "agtrack_run_table_test" / "empty_dir";
+  const fs::path empty = scratchRoot() / "empty_dir";
   fs::create_directories(empty);
   expectDataError([&] { readRun(empty.string()); }, {"no run.csv or run.rawlog"});
   const fs::path txt = writeFile("notes.txt", "hello\n");

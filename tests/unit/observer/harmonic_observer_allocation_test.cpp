@@ -1,7 +1,9 @@
 // The per-step calls of the exosystem, the observer and the feed-forward must not touch the heap
 // (STYLE.md: no allocation in the control loop). glibc lets an executable interpose malloc; this
 // file forwards every call to glibc's own __libc_malloc and counts the calls made while a test
-// has armed the counter. operator new and Eigen's aligned_malloc both end in malloc.
+// has armed the counter. operator new and Eigen's aligned_malloc both end in malloc. Under
+// AddressSanitizer, whose allocator must own every block, the sanitizer's allocation hook counts
+// instead (interposing malloc there hands ASan foreign blocks and aborts at start-up).
 
 #include <gtest/gtest.h>
 
@@ -12,14 +14,26 @@
 #include "agtrack/observer/feedforward.hpp"
 #include "agtrack/observer/harmonic_observer.hpp"
 
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* __libc_realloc(void* ptr, std::size_t size);
-
 namespace {
 // Plain globals, not thread_local: malloc can run before TLS of the executable is usable.
 volatile bool g_counting = false;
 volatile long g_allocations = 0;
 }  // namespace
+
+#ifdef AGTRACK_SANITIZE
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+void countAllocation(const volatile void*, std::size_t) {
+  if (g_counting) g_allocations = g_allocations + 1;
+}
+void ignoreFree(const volatile void*) {}
+[[maybe_unused]] const int kHooksInstalled =
+    __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
+}  // namespace
+#else
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* __libc_realloc(void* ptr, std::size_t size);
 
 extern "C" void* malloc(std::size_t size) noexcept {
   if (g_counting) g_allocations = g_allocations + 1;
@@ -30,6 +44,7 @@ extern "C" void* realloc(void* ptr, std::size_t size) noexcept {
   if (g_counting) g_allocations = g_allocations + 1;
   return __libc_realloc(ptr, size);
 }
+#endif
 
 namespace agtrack {
 namespace {

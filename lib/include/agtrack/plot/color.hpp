@@ -13,10 +13,10 @@ struct Color {
   std::uint8_t g = 0;
   std::uint8_t b = 0;
 
-  friend bool operator==(const Color& a, const Color& b) {
-    return a.r == b.r && a.g == b.g && a.b == b.b;
+  friend bool operator==(const Color& lhs, const Color& rhs) {
+    return lhs.r == rhs.r && lhs.g == rhs.g && lhs.b == rhs.b;
   }
-  friend bool operator!=(const Color& a, const Color& b) { return !(a == b); }
+  friend bool operator!=(const Color& lhs, const Color& rhs) { return !(lhs == rhs); }
 };
 
 namespace colors {
