@@ -31,6 +31,21 @@ std::vector<std::string> into(std::vector<std::string> args, const fs::path& out
   return args;
 }
 
+// A folder holding an older finished run (its marker and a table).
+fs::path folderWithAFinishedRun(const fs::path& dir) {
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "metrics.json") << "{}\n";
+  std::ofstream(out / "run.csv") << "t,x\n0,0\n";
+  return out;
+}
+
+// A one-second run, finished in well under a second.
+const std::vector<std::string> kShortRun = {"run",   "--quiet",
+                                            "--set", "simulation.duration_s=1",
+                                            "--set", "metrics.steady_state_start_s=0",
+                                            "--set", "output.plots=false"};
+
 ProcessLimits patient() {
   ProcessLimits l;
   l.timeout_s = 300;
@@ -42,11 +57,7 @@ TEST(RunFolder, ASecondRunIntoAFolderInUseFailsAtOnceAndTheFirstFinishes) {
   const fs::path out = dir / "out";
   AppProcess first(into({"run", "--set", "simulation.duration_s=120"}, out), dir, patient());
   ASSERT_TRUE(first.waitForStderr("simulating  10 %", 120)) << "the first run never started";
-  const ProcessResult second =
-      runAppProcess(into({"run", "--quiet", "--set", "simulation.duration_s=1", "--set",
-                          "metrics.steady_state_start_s=0"},
-                         out),
-                    dir);
+  const ProcessResult second = runAppProcess(into(kShortRun, out), dir);
   EXPECT_EQ(second.exit_code, 2) << second.err;
   EXPECT_NE(second.err.find("another agtrack run is writing into this folder"), std::string::npos)
       << second.err;
@@ -64,11 +75,7 @@ TEST(RunFolder, ASecondRunIntoAFolderInUseFailsAtOnceAndTheFirstFinishes) {
 
 TEST(RunFolder, AKilledRunLeavesNoFinishedMarkerAndNoStaleLock) {
   const fs::path dir = freshFolder("kill");
-  const fs::path out = dir / "out";
-  // An older finished run in the folder.
-  fs::create_directories(out);
-  std::ofstream(out / "metrics.json") << "{}\n";
-  std::ofstream(out / "run.csv") << "t,x\n0,0\n";
+  const fs::path out = folderWithAFinishedRun(dir);
   AppProcess killed(into(kLongRun, out), dir, patient());
   ASSERT_TRUE(killed.waitForStderr("simulating  10 %", 120)) << "the run never started";
   EXPECT_FALSE(fs::exists(out / "metrics.json")) << "the older run still looks finished";
@@ -77,11 +84,7 @@ TEST(RunFolder, AKilledRunLeavesNoFinishedMarkerAndNoStaleLock) {
   EXPECT_EQ(k.signal, SIGKILL);
   EXPECT_TRUE(finishedRunMarkers(dir).empty());
   // The kernel dropped the lock with the process: the next run goes ahead.
-  const ProcessResult next =
-      runAppProcess(into({"run", "--quiet", "--set", "simulation.duration_s=1", "--set",
-                          "metrics.steady_state_start_s=0", "--set", "output.plots=false"},
-                         out),
-                    dir);
+  const ProcessResult next = runAppProcess(into(kShortRun, out), dir);
   EXPECT_EQ(next.exit_code, 0) << next.err;
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
   fs::remove_all(dir);
@@ -89,9 +92,7 @@ TEST(RunFolder, AKilledRunLeavesNoFinishedMarkerAndNoStaleLock) {
 
 TEST(RunFolder, ARunThatFailsLeavesNoFinishedMarker) {
   const fs::path dir = freshFolder("fail");
-  const fs::path out = dir / "out";
-  fs::create_directories(out);
-  std::ofstream(out / "metrics.json") << "{}\n";
+  const fs::path out = folderWithAFinishedRun(dir);
   // Valid config, but the recorded reference it names is missing: found only while building.
   const ProcessResult r =
       runAppProcess(into({"run", "--quiet", "--set", "reference.type=text", "--set",

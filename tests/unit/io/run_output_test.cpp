@@ -6,9 +6,11 @@
 #include <mrpt/obs/CRawlog.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -16,6 +18,7 @@
 #include "agtrack/control/kanayama.hpp"
 #include "agtrack/io/config.hpp"
 #include "agtrack/sim/scenario.hpp"
+#include "test_util.hpp"
 
 namespace agtrack {
 namespace fs = std::filesystem;
@@ -94,6 +97,35 @@ TEST(RunOutput, WritesEveryFileAndNoStagingLeftovers) {
               e.path().extension() == ".tmp" ? ".none" : e.path().extension());
   }
   EXPECT_EQ(slurp(dir / "metrics.json"), "{\n  \"x\": 1\n}\n");
+}
+
+TEST(RunOutput, NonFiniteMetricsAreRefusedBeforeAnythingIsWritten) {
+  const fs::path dir = freshDir("diverged");
+  Metrics m;
+  m.add("rms_position_error_m", 0.1);
+  m.add("max_position_error_m", std::numeric_limits<double>::infinity());
+  m.add("rms_heading_error_rad", std::nan(""));
+  test::expectThrowWith<std::runtime_error>(
+      [&] { writeRunOutputs(dir.string(), shortRun(0.1), m, "[simulation]\n", true); },
+      {"non-finite metrics", "max_position_error_m = inf", "rms_heading_error_rad = nan"});
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(RunFolderLock, HoldsTheFolderAndRemovesAnEarlierFinishedMarker) {
+  const fs::path dir = freshDir("locked");
+  fs::create_directories(dir);
+  std::ofstream(dir / "metrics.json") << "{}\n";
+  std::ofstream(dir / "run.csv") << "t\n0\n";
+  {
+    const RunFolderLock lock(dir.string());
+    EXPECT_FALSE(fs::exists(dir / "metrics.json"));
+    EXPECT_TRUE(fs::exists(dir / "run.csv")) << "only the marker goes";
+    // flock conflicts between open file descriptions, so a second holder fails even here.
+    test::expectThrowWith<OutputFolderBusy>([&] { RunFolderLock again(dir.string()); },
+                                            {"agtrack_test_locked", "another agtrack run"});
+  }
+  EXPECT_NO_THROW(RunFolderLock(dir.string())) << "released when the holder is gone";
+  fs::remove_all(dir);
 }
 
 TEST(RunOutput, UnwritableFolderIsAnErrorNamingIt) {

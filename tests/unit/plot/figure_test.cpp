@@ -122,6 +122,21 @@ TEST(PlotFigure, DegenerateSeriesRenderWithoutThrowing) {
   EXPECT_GT(countColor(img, kProbe), 30) << "single sample must be drawn as a marker";
 }
 
+// 1e308 and -1e308 are finite, but their span is not: an equal-aspect panel and a 3-D box used to
+// fail on them ("niceStep: range bounds must be finite"). They are skipped like NaN.
+TEST(PlotFigure, ExtremeFiniteValuesAreSkippedInsteadOfFailing) {
+  const std::vector<double> x = {0.0, 1.0, 2.0, 3.0}, y = {0.0, 1e308, -1e308, 1.0};
+  Figure figure(1, 2, 800, 400);
+  figure.axes(0, 0).setEqualAspect(true);
+  figure.axes(0, 0).addLine(x, y, {kProbe, 2.0, false}, "extreme");
+  figure.axes(0, 1).set3dView(View3d{});
+  figure.axes(0, 1).addLine3d(x, x, y, {}, "extreme 3-D");
+  const cv::Mat img = saveAndLoad(figure, freshDir() / "extreme.png");
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(figure.axes(0, 0).nonFiniteCount(), 2u);
+  EXPECT_GT(countColor(img, kProbe), 10) << "the drawable samples are still drawn";
+}
+
 TEST(PlotFigure, BreaksLineAtNonFiniteSamples) {
   Figure figure(1, 1, 800, 500);
   Axes& axes = figure.axes();
