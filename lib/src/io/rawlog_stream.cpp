@@ -5,6 +5,7 @@
 
 #include "agtrack/io/path_loader.hpp"
 #include "allocation_cap.hpp"
+#include "checked_rawlog_stream.hpp"
 #include "error_text.hpp"
 #include "input_file.hpp"
 
@@ -26,9 +27,10 @@ void forEachRawlogEntry(
   checkInputFile(path, "a rawlog", kMaxRawlogBytes, InputKind::kData);
   mrpt::io::CFileGZInputStream file;
   if (!file.open(path)) throw DataError(path + ": cannot open rawlog");
-  auto archive = mrpt::serialization::archiveFrom(file);
+  CheckedRawlogStream stream(file);
+  auto archive = mrpt::serialization::archiveFrom(stream);
   for (size_t entry = 0;; ++entry) {
-    const uint64_t start = file.getPosition();
+    const uint64_t start = stream.getPosition();
     const std::string where = path + ": rawlog entry " + std::to_string(entry);
     if (start > kMaxRawlogDecodedBytes) {
       throw DataError(where + ": more than " + describeBytes(kMaxRawlogDecodedBytes) +
@@ -42,9 +44,11 @@ void forEachRawlogEntry(
     try {
       obj = archive.ReadObject();
     } catch (const mrpt::serialization::CExceptionEOF&) {
-      if (file.getPosition() == start) return;  // clean end between entries
+      if (!stream.problem().empty()) throw DataError(where + ": " + stream.problem());
+      if (stream.getPosition() == start) return;  // clean end between entries
       throw DataError(where + " is truncated (file ends inside it)");
     } catch (const std::exception& e) {
+      if (!stream.problem().empty()) throw DataError(where + ": " + stream.problem());
       if (cap.refused() > 0) {
         throw DataError(where + " is corrupt: a length field asks for " +
                         describeBytes(cap.refused()) + " (more than " +
