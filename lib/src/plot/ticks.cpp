@@ -14,6 +14,9 @@ namespace {
 // A span below this fraction of the magnitude is a few hundred ulps: ticks there would be
 // indistinguishable after rounding, so such data is treated as constant.
 constexpr double kRelativeFlatSpan = 1e-13;
+// Data below this magnitude (a flipped bit in a recorded zero, a denormal) is zero to a plot:
+// steps there are denormal too, and a span divided by them counts billions of ticks.
+constexpr double kNegligibleMagnitude = 1e-250;
 // Ticks are k * step; this slack in k keeps bounds such as 0.3 = 3 * 0.1 inside the range.
 constexpr double kTickSlack = 1e-9;
 constexpr int kMaxDecimals = 12;
@@ -34,6 +37,7 @@ long long tickCount(double lo, double hi, double step) {
 }
 
 std::string formatScientific(double value, double step) {
+  if (value == 0.0) return "0";
   int exponent = static_cast<int>(std::floor(std::log10(std::abs(value)) + 1e-9));
   int decimals = decimalsFor(step / std::pow(10.0, exponent));
   char buffer[64];
@@ -66,9 +70,10 @@ std::pair<double, double> dataRange(const std::vector<double>& values) {
 std::pair<double, double> axisRange(double lo, double hi, double padding_fraction) {
   if (!(lo <= hi)) return {0.0, 1.0};
   const double magnitude = std::max(std::abs(lo), std::abs(hi));
+  if (magnitude < kNegligibleMagnitude) return {-1.0, 1.0};
   if (hi - lo <= kRelativeFlatSpan * magnitude) {
     const double center = 0.5 * (lo + hi);
-    const double half = center == 0.0 ? 1.0 : 0.05 * std::abs(center);
+    const double half = std::abs(center) < kNegligibleMagnitude ? 1.0 : 0.05 * std::abs(center);
     return {center - half, center + half};
   }
   const double pad = padding_fraction * (hi - lo);

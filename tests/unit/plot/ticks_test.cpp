@@ -169,5 +169,16 @@ TEST(PlotAxisRange, TreatsSpanOfAFewUlpsAsConstant) {
   expectNiceTicks(lo, hi, 6);
 }
 
+// A flipped bit in a recorded zero gives a denormal like 1.7e-310: its "nice" step is denormal
+// too, and the 3-D box counted ~1e8 ticks on it (1.1 GB). Such data counts as zero.
+TEST(PlotAxisRange, TreatsNegligibleMagnitudesAsZero) {
+  EXPECT_EQ(axisRange(0.0, 1.7e-310), (std::pair<double, double>{-1.0, 1.0}));
+  EXPECT_EQ(axisRange(-1e-300, 1e-300), (std::pair<double, double>{-1.0, 1.0}));
+  const auto [lo, hi] = axisRange(0.0, 1e-100);  // tiny but not negligible: kept
+  EXPECT_LT(hi, 1e-99);
+  EXPECT_LE(niceTicks(lo, hi, 6).size(), 6u);
+  EXPECT_EQ(formatTick(0.0, 1e-310), "0");
+}
+
 }  // namespace
 }  // namespace agtrack

@@ -16,7 +16,8 @@ std::pair<double, double> dataRange(const std::vector<double>& values);
 
 /// Axis limits for data spanning [lo, hi]: widened by `padding_fraction` of the span on each
 /// side. An empty range (lo > hi) gives [0, 1]; a constant (or numerically constant) range is
-/// widened around its value by 5 % of its magnitude, or by 1 when the value is 0.
+/// widened around its value by 5 % of its magnitude, or by 1 when the value is 0; data whose
+/// magnitude is below 1e-250 counts as 0 and gives [-1, 1].
 std::pair<double, double> axisRange(double lo, double hi, double padding_fraction = 0.05);
 
 /// Step of the ticks `niceTicks` returns for the same arguments: 1, 2 or 5 times a power of 10,
