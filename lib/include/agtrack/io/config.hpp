@@ -1,6 +1,7 @@
 #pragma once
-// Strict configuration: MRPT ini syntax (sections, `//` comments, @define) read through
-// mrpt::config, every value validated against the option registry (options.hpp).
+// Strict configuration: MRPT ini syntax (sections, `//` comments, @define and ${NAME}) read by
+// one line grammar (io/ini_lines.hpp) that names file:line for anything else, every value
+// validated against the option registry (options.hpp).
 
 #include <Eigen/Core>
 #include <map>
@@ -18,7 +19,8 @@ class ConfigError : public std::invalid_argument {
 
 class Config {
  public:
-  /// Loads and validates an ini file. Throws ConfigError naming the file, section, key and value.
+  /// Loads and validates an ini file: a regular file of at most 1 MiB. Throws ConfigError naming
+  /// the file, line, section, key and value.
   static Config fromFile(const std::string& path);
   /// Same, from text; `source` names it in messages (e.g. "<embedded default.ini>").
   static Config fromText(const std::string& text, const std::string& source);
