@@ -136,7 +136,10 @@ std::string skippedNote(const Axes& axes) {
   const std::size_t bad = axes.nonFiniteCount(), non_positive = axes.nonPositiveCount();
   const auto samples = [](std::size_t n) { return n == 1 ? " sample" : " samples"; };
   if (bad == 0 && non_positive == 0) return "";
-  if (non_positive == 0) return std::to_string(bad) + " non-finite" + samples(bad) + " skipped";
+  if (non_positive == 0) {
+    return std::to_string(bad) + " non-finite" + samples(bad) +
+           " skipped (NaN, inf or beyond 1e15)";
+  }
   if (bad == 0)
     return std::to_string(non_positive) + samples(non_positive) + " <= 0 skipped (log axis)";
   return std::to_string(bad) + " non-finite, " + std::to_string(non_positive) + " <= 0" +

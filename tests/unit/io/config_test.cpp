@@ -50,7 +50,7 @@ TEST(Config, UnknownSectionSuggestsTheClosestOne) {
 
 TEST(Config, UnknownKeySuggestsTheClosestOne) {
   expectConfigError([] { load("[robot]\nvmax = 1\n"); },
-                    {"test.ini [robot] vmax", "unknown key", "did you mean 'v_max'"});
+                    {"test.ini:2 [robot] vmax", "unknown key", "did you mean 'v_max'"});
 }
 
 TEST(Config, MalformedNumbersAreRejected) {
@@ -67,7 +67,7 @@ TEST(Config, NonIntegerForAnIntegerIsRejected) {
 
 TEST(Config, OutOfRangeNamesTheExpectedRange) {
   expectConfigError([] { load("[simulation]\nperiod_s = 0\n"); },
-                    {"period_s", "out of range", "> 0"});
+                    {"period_s", "out of range", "in [0.001, 1]"});
   expectConfigError([] { load("[robot]\ndelay_s = 11\n"); }, {"delay_s", "in [0, 10]"});
 }
 
@@ -129,6 +129,37 @@ TEST(ValueParsers, VectorsAndMatricesHaveStrictShapes) {
   EXPECT_THROW(parseVector("[1 2", "v"), ConfigError);
   EXPECT_THROW(parseVector("[]", "v"), ConfigError);
   EXPECT_THROW(parseVector("[1 x]", "v"), ConfigError);
+}
+
+TEST(ValueParsers, EmptyAndDegenerateLiteralsAreErrorsNotCrashes) {
+  for (const char* text : {"[]", "[ ]", "[", "]", ""}) {
+    test::expectThrowWith<ConfigError>([&] { parseMatrix(text, "mpc.v"); }, {"mpc.v"});
+  }
+  test::expectThrowWith<ConfigError>([] { parseMatrix("[;]", "m"); }, {"empty row"});
+  test::expectThrowWith<ConfigError>([] { parseMatrix("[1 0; 0 1;]", "m"); }, {"empty row"});
+  test::expectThrowWith<ConfigError>([] { parseMatrix("[[1 0; 0 1]]", "m"); }, {"bracket"});
+  for (const char* text : {"1,,2", ",1", "1,", "[1 , , 2]"}) {
+    test::expectThrowWith<ConfigError>([&] { parseVector(text, "v"); }, {"empty entry"});
+  }
+}
+
+// Every number a user can type derives a count, a scale or a state: an unbounded one can make a
+// run hang, exhaust memory or end in non-finite results, so the registry bounds them all.
+TEST(OptionTable, EveryNumberHasAFiniteRange) {
+  for (const auto& d : optionDefinitions()) {
+    const bool numeric = d.kind == OptionKind::kDouble || d.kind == OptionKind::kInt ||
+                         d.kind == OptionKind::kVector || d.kind == OptionKind::kMatrix;
+    if (!numeric) continue;
+    EXPECT_TRUE(std::isfinite(d.min) && std::isfinite(d.max))
+        << d.section << "." << d.key << ": " << describeExpected(d);
+  }
+}
+
+TEST(OptionTable, EveryDefaultIsInItsRange) {
+  for (const auto& d : optionDefinitions()) {
+    EXPECT_NO_THROW(load("[" + d.section + "]\n" + d.key + " = " + d.default_value + "\n"))
+        << d.section << "." << d.key << " = " << d.default_value;
+  }
 }
 
 TEST(ClosestMatch, FindsNearMissesOnly) {
