@@ -88,8 +88,8 @@ struct MpcOptions {
   /// Cost evaluations per solve. Tracking steps need 3-10; start-up transients with active
   /// slack up to ~550 (measured, SLSQP preconditioned, n = 20, 0.14 m offset from rest).
   int max_evaluations = 1000;
-  double max_solve_time_s = 0.0;                  ///< wall budget per solve; 0 = none
-  bool warm_start = true;                         ///< start from the shifted previous plan
+  double max_solve_time_s = 0.0;  ///< wall budget per solve; 0 = none
+  bool warm_start = true;         ///< start from the shifted previous plan
   /// Gauss-Newton iterations (Riccati steps, O(n) each, with a projected backtracking line
   /// search on the exact cost) that improve the start plan before NLopt solves from it
   /// (kReduced unicycle without state bounds; 0 = none).
