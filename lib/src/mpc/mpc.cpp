@@ -72,7 +72,7 @@ struct ModelPredictiveController::Impl {
   Eigen::Matrix2Xd plan, start, candidate, step, trial;
   double shift = 1.0;  // plan shift per control step, in prediction steps (T / dt_pred)
   bool has_plan = false;
-  int plan_age = 0;  // consecutive steps served from an old plan (rung 3)
+  int plan_age = 0;           // consecutive steps served from an old plan (rung 3)
   bool gauss_newton = false;  // refineStart applies
 };
 

@@ -24,7 +24,8 @@ using Mat72 = Eigen::Matrix<double, 7, 2>;
 }  // namespace
 
 // Gradient and curvature of the increment term of step j at du (eq. 22 with the eliminated slack).
-void MpcProblem::incrementModel(const Twist2& du, Twist2& gradient, Eigen::Matrix2d& curvature) const {
+void MpcProblem::incrementModel(const Twist2& du, Twist2& gradient,
+                                Eigen::Matrix2d& curvature) const {
   const Eigen::Matrix2d& Y = options_.Y;
   gradient = 2.0 * (Y * du);
   curvature = 2.0 * Y;
