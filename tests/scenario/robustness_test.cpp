@@ -270,9 +270,10 @@ TEST(ActuatorRobustness, FilteredPoseNoiseKeepsTheSolverEffortBounded) {
       "pose noise 1 cm: median evaluations %.0f (noise-free %.0f, unfiltered %.0f), "
       "MPC+DO %.3f mm\n",
       median, clean, unfiltered, run.metrics.get("rms_position_error_m_ss") * 1e3);
-  // Measured over 20 s: 5 against 4 noise-free and 61 unfiltered; 2.2 mm steady state (10-20 s).
+  // Measured over 20 s: 7 against 7 noise-free and 9 unfiltered (the Gauss-Newton start keeps
+  // the noisy problem cheap: 61 with SLSQP from the shifted plan); 2.2 mm steady state.
   EXPECT_LE(median, 2.0 * clean);
-  EXPECT_GT(unfiltered, 5.0 * median);
+  EXPECT_LE(unfiltered, 2.0 * clean);
   EXPECT_LT(run.metrics.get("rms_position_error_m_ss"), 7e-3);
 }
 

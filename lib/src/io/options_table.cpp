@@ -216,7 +216,8 @@ void addMpcCost(std::vector<OptionDef>& t) {
                      "prediction model: unicycle (eq. 1 vs the previewed reference) or polar "
                      "(the paper's eqs. 20-21, alpha frozen; for reproduction)",
                      {"unicycle", "polar"}));
-  t.push_back(integer("mpc", "horizon", "20", "prediction horizon n [steps]", 1, 50));
+  t.push_back(integer("mpc", "horizon", "20",
+                      "prediction horizon n [steps]; above 50 only with algorithm lbfgs", 1, 400));
   t.push_back(number("mpc", "dt_pred_s", "0",
                      "prediction period [s]; 0 = the control period; else a multiple of it", 0, 1));
   t.push_back(choice("mpc", "preview", "full",
@@ -265,8 +266,10 @@ void addMpcSolver(std::vector<OptionDef>& t) {
                      "reduced (u_m unknowns, gamma eliminated) or literal (du and gamma, eqs. "
                      "29-31); same optimum",
                      {"reduced", "literal"}));
-  t.push_back(choice("mpc", "algorithm", "slsqp", "NLopt algorithm",
-                     {"slsqp", "mma", "ccsaq", "auglag", "lbfgs"}));
+  t.push_back(choice("mpc", "algorithm", "auto",
+                     "NLopt algorithm; auto = lbfgs for the reduced unicycle problem without "
+                     "state bounds (after the Gauss-Newton steps), else slsqp",
+                     {"auto", "slsqp", "mma", "ccsaq", "auglag", "lbfgs"}));
   t.push_back(boolean("mpc", "precondition", "true",
                       "reduced form: solve in Gauss-Newton-scaled coordinates"));
   t.push_back(choice("mpc", "gradient", "analytic",
@@ -275,15 +278,18 @@ void addMpcSolver(std::vector<OptionDef>& t) {
   t.push_back(
       number("mpc", "xtol_rel", "1e-6", "NLopt relative tolerance on the unknowns", 1e-15, 1));
   t.push_back(number("mpc", "ftol_rel", "1e-10", "NLopt relative tolerance on the cost", 1e-15, 1));
-  t.push_back(integer("mpc", "max_evaluations", "1000", "evaluations per solve", 1, 10000));
+  t.push_back(integer("mpc", "max_evaluations", "0",
+                      "cost evaluations per NLopt solve; 0 = 100 + 5 horizon with lbfgs, else 1000",
+                      0, 10000));
   t.push_back(number("mpc", "max_solve_time_s", "0",
                      "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)",
                      0, 60));
   t.push_back(boolean("mpc", "warm_start", "true", "start from the shifted previous plan"));
-  t.push_back(integer("mpc", "gauss_newton_iterations", "0",
-                      "Riccati Gauss-Newton steps on the start plan before NLopt (reduced "
-                      "unicycle without state bounds; 0 = none)",
-                      0, 20));
+  t.push_back(integer("mpc", "gauss_newton_iterations", "20",
+                      "at most this many projected Gauss-Newton (Riccati, O(n)) steps on the "
+                      "start plan before NLopt, fewer once converged (reduced unicycle without "
+                      "state bounds; 0 = none)",
+                      0, 50));
   t.push_back(choice("mpc", "feedforward", "planned",
                      "with the observer: planned (the MPC bounds the applied u_m - u_d over the "
                      "horizon, the estimate propagated forward) or post (paper Remark 4: "

@@ -19,21 +19,21 @@ constexpr double kAcceptTol = 1e-6;
 
 struct ModelPredictiveController::Impl {
   Impl(const MpcOptions& o, double T, std::unique_ptr<SolverBackend> b)
-      : options(o), period(T), backend(std::move(b)), problem(o, T) {
-    if (!backend) backend = makeNloptBackend(o);
+      : options(o.resolved()), period(T), backend(std::move(b)), problem(options, T) {
+    if (!backend) backend = makeNloptBackend(options);
     NlpCallbacks* base = &problem;
-    if (o.precondition && o.formulation == MpcFormulation::kReduced &&
-        o.algorithm != MpcAlgorithm::kLbfgs) {
-      pre = std::make_unique<PreconditionedNlp>(problem, o);
+    if (options.precondition && options.formulation == MpcFormulation::kReduced &&
+        options.algorithm != MpcAlgorithm::kLbfgs) {
+      pre = std::make_unique<PreconditionedNlp>(problem, options);
       base = pre.get();
     }
     analytic = base;
     callbacks = base;
-    if (o.gradient == MpcGradient::kFiniteDifference) {
+    if (options.gradient == MpcGradient::kFiniteDifference) {
       fd = std::make_unique<FiniteDifferenceNlp>(*base);
       callbacks = fd.get();
     }
-    const int n = o.horizon;
+    const int n = options.horizon;
     if (pre) {
       lower.setConstant(pre->dimension(), -HUGE_VAL);
       upper.setConstant(pre->dimension(), HUGE_VAL);
@@ -47,9 +47,14 @@ struct ModelPredictiveController::Impl {
     candidate.setZero(2, n);
     step.setZero(2, n);
     trial.setZero(2, n);
-    gauss_newton = o.gauss_newton_iterations > 0 && o.model == MpcModel::kUnicycle &&
-                   o.formulation == MpcFormulation::kReduced && !o.state_bounds;
-    shift = T / o.predictionPeriod(T);
+    gradient.setZero(2, n);
+    trial_gradient.setZero(2, n);
+    sides.setZero(2, n);
+    next_sides.setZero(2, n);
+    held.setZero(2, n);
+    gauss_newton = options.gauss_newton_iterations > 0 && options.model == MpcModel::kUnicycle &&
+                   options.formulation == MpcFormulation::kReduced && !options.state_bounds;
+    shift = T / options.predictionPeriod(T);
   }
 
   void coldStart();
@@ -69,7 +74,8 @@ struct ModelPredictiveController::Impl {
   NlpCallbacks* analytic = nullptr;         // the problem the solver sees, exact derivatives
   NlpCallbacks* callbacks = nullptr;        // what the backend is given (analytic or fd)
   Eigen::VectorXd x, lower, upper, cons;
-  Eigen::Matrix2Xd plan, start, candidate, step, trial;
+  Eigen::Matrix2Xd plan, start, candidate, step, trial, gradient, trial_gradient;
+  MpcProblem::ActiveSet sides, next_sides, held;  // refineStart's active sets
   double shift = 1.0;  // plan shift per control step, in prediction steps (T / dt_pred)
   bool has_plan = false;
   int plan_age = 0;           // consecutive steps served from an old plan (rung 3)
@@ -95,29 +101,60 @@ void ModelPredictiveController::Impl::clampToBounds(Eigen::Matrix2Xd& U) const {
   }
 }
 
-// Gauss-Newton steps on the start plan (projected onto the input box, halved until the exact
-// cost decreases): a Newton-type start from which NLopt needs a few evaluations, also after a
-// large initial error where a quasi-Newton method from a poor start needs hundreds.
+// Gauss-Newton steps on the start plan, a projected Newton method on the input box: inputs at
+// a bound whose gradient points outwards are held, the slack terms are modelled on the sides of
+// the bounds the step ends on (a few Riccati passes until those sides repeat: the model is
+// piecewise quadratic), and the step is projected onto the box. A step that does not decrease
+// the exact cost is recomputed with Levenberg-Marquardt damping (ten times more each time), which
+// turns it towards the gradient where the model is poor (large initial errors). NLopt then needs
+// a few evaluations, also after a large error where a quasi-Newton method from a poor start
+// needs hundreds.
 void ModelPredictiveController::Impl::refineStart(MpcResult& r) {
   if (!gauss_newton) return;
+  constexpr int kSidePasses = 4;
+  constexpr int kDampingTries = 8;
+  const int n = options.horizon;
   clampToBounds(start);
-  double f = problem.cost(start.data(), nullptr);
+  double f = problem.cost(start.data(), gradient.data());
   ++r.summary.evaluations;
+  double damping = 0.0;
   for (int it = 0; it < options.gauss_newton_iterations; ++it) {
-    if (!problem.gaussNewtonStep(start, step)) return;
+    for (int j = 0; j < n; ++j) {
+      const Twist2 lo = problem.inputLower(j), hi = problem.inputUpper(j);
+      for (int c = 0; c < 2; ++c) {
+        held(c, j) = (start(c, j) <= lo(c) && gradient(c, j) > 0.0) ||
+                     (start(c, j) >= hi(c) && gradient(c, j) < 0.0);
+      }
+    }
     bool accepted = false;
-    for (double alpha = 1.0; alpha > 1e-3 && !accepted; alpha *= 0.5) {
-      trial = start + alpha * step;
+    for (int attempt = 0; attempt < kDampingTries && !accepted; ++attempt) {
+      problem.slackSides(start, sides);
+      bool ok = false;
+      for (int pass = 0; pass < kSidePasses; ++pass) {
+        ok = problem.gaussNewtonStep(start, step, &sides, &held, damping);
+        if (!ok) break;
+        trial = start + step;
+        problem.slackSides(trial, next_sides);
+        if ((next_sides == sides).all()) break;
+        sides.swap(next_sides);
+      }
+      if (!ok) return;
+      trial = start + step;
       clampToBounds(trial);
-      const double ft = problem.cost(trial.data(), nullptr);
+      const double ft = problem.cost(trial.data(), trial_gradient.data());
       ++r.summary.evaluations;
       accepted = std::isfinite(ft) && ft < f;
-      if (accepted) {
-        const double decrease = f - ft;
-        start.swap(trial);
-        f = ft;
-        if (decrease <= options.ftol_rel * std::abs(f)) return;
+      if (!accepted) {
+        damping = damping > 0.0 ? 10.0 * damping : 1e-2;
+        continue;
       }
+      const double decrease = f - ft;
+      start.swap(trial);
+      gradient.swap(trial_gradient);
+      f = ft;
+      damping *= 0.1;
+      if (damping < 1e-6) damping = 0.0;
+      if (decrease <= options.ftol_rel * std::abs(f)) return;
     }
     if (!accepted) return;
   }

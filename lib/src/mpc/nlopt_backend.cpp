@@ -28,6 +28,7 @@ nlopt::algorithm toNlopt(MpcAlgorithm a) {
       return nlopt::AUGLAG;
     case MpcAlgorithm::kLbfgs:
       return nlopt::LD_LBFGS;
+    case MpcAlgorithm::kAuto:  // resolved by MpcOptions::resolved(); kept safe here
     case MpcAlgorithm::kSlsqp:
       break;
   }
@@ -36,7 +37,7 @@ nlopt::algorithm toNlopt(MpcAlgorithm a) {
 
 class NloptBackend final : public SolverBackend {
  public:
-  explicit NloptBackend(const MpcOptions& options) : options_(options) {}
+  explicit NloptBackend(const MpcOptions& options) : options_(options.resolved()) {}
 
   SolveSummary minimize(NlpCallbacks& problem, Eigen::VectorXd& x, const Eigen::VectorXd& lower,
                         const Eigen::VectorXd& upper) override;
@@ -69,6 +70,7 @@ class NloptBackend final : public SolverBackend {
   NlpCallbacks* problem_ = nullptr;
   int evaluations_ = 0;
   bool non_finite_ = false;
+  double start_cost_ = HUGE_VAL;  // cost at the (clamped) start point, for kLbfgs
   std::vector<double> x_, lb_, ub_, tol_, c_;
 };
 
@@ -129,9 +131,19 @@ SolveSummary NloptBackend::run(Eigen::VectorXd& x) {
   } catch (const std::invalid_argument& e) {
     s.status = SolveStatus::kInvalidProblem;
     s.message = std::string("nlopt: invalid argument: ") + e.what();
-  } catch (const std::exception& e) {  // nlopt's std::runtime_error, std::bad_alloc
+  } catch (const std::bad_alloc& e) {
     s.status = SolveStatus::kFailure;
     s.message = std::string("nlopt: ") + e.what();
+  } catch (const std::exception& e) {  // nlopt's std::runtime_error (generic failure)
+    s.status = SolveStatus::kFailure;
+    s.message = std::string("nlopt: ") + e.what();
+    // LD_LBFGS reports a line search that cannot improve any more (near the optimum, after the
+    // Gauss-Newton start) as a generic failure: with a finite cost no higher than the start's it
+    // is the roundoff limit above.
+    if (options_.algorithm == MpcAlgorithm::kLbfgs && std::isfinite(f) && f <= start_cost_) {
+      s.status = SolveStatus::kOk;
+      s.message.clear();
+    }
   }
   for (int i = 0; i < dim_; ++i) x(i) = x_[static_cast<size_t>(i)];
   s.cost = f;
@@ -158,6 +170,11 @@ SolveSummary NloptBackend::minimize(NlpCallbacks& problem, Eigen::VectorXd& x,
     }
     opt_->set_lower_bounds(lb_);
     opt_->set_upper_bounds(ub_);
+    start_cost_ = HUGE_VAL;
+    if (options_.algorithm == MpcAlgorithm::kLbfgs) {
+      start_cost_ = problem.cost(x_.data(), nullptr);
+      ++evaluations_;
+    }
     s = run(x);
     if (s.status == SolveStatus::kOk && maxViolation(x) > kInfeasibleTol) {
       s.status = SolveStatus::kInfeasible;

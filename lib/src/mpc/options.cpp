@@ -10,6 +10,8 @@ namespace agtrack {
 
 const char* algorithmName(MpcAlgorithm a) {
   switch (a) {
+    case MpcAlgorithm::kAuto:
+      return "Auto";
     case MpcAlgorithm::kSlsqp:
       return "Slsqp";
     case MpcAlgorithm::kMma:
@@ -90,15 +92,29 @@ void validateBounds(const MpcOptions& o) {
   }
 }
 
+bool lbfgsApplies(const MpcOptions& o) {
+  return o.formulation == MpcFormulation::kReduced && !o.state_bounds;
+}
+
 void validateSolver(const MpcOptions& o) {
-  if (o.algorithm == MpcAlgorithm::kLbfgs &&
-      (o.formulation != MpcFormulation::kReduced || o.state_bounds)) {
+  if (o.algorithm == MpcAlgorithm::kLbfgs && !lbfgsApplies(o)) {
     fail("algorithm", "lbfgs", "needs formulation = reduced and state_bounds = false");
+  }
+  const MpcAlgorithm a = o.resolved().algorithm;
+  if (a != MpcAlgorithm::kLbfgs && o.horizon > MpcOptions::kMaxDenseHorizon) {
+    fail("horizon", o.horizon,
+         std::string("must be <= ") + std::to_string(MpcOptions::kMaxDenseHorizon) + " with " +
+             algorithmName(a) + " (a dense O(n^3) subproblem); up to " +
+             std::to_string(MpcOptions::kMaxHorizon) +
+             " with algorithm = lbfgs (formulation = reduced, state_bounds = false)");
+  }
+  if (o.gauss_newton_iterations < 0 || o.gauss_newton_iterations > 50) {
+    fail("gauss_newton_iterations", o.gauss_newton_iterations, "must be in [0, 50]");
   }
   if (!(o.xtol_rel >= 0.0) || !(o.ftol_rel >= 0.0) || (o.xtol_rel == 0.0 && o.ftol_rel == 0.0)) {
     fail("xtol_rel", o.xtol_rel, "xtol_rel and ftol_rel must be >= 0 and not both 0");
   }
-  if (o.max_evaluations < 1) fail("max_evaluations", o.max_evaluations, "must be >= 1");
+  if (o.max_evaluations < 0) fail("max_evaluations", o.max_evaluations, "must be >= 0 (0 = auto)");
   if (!(std::isfinite(o.max_solve_time_s) && o.max_solve_time_s >= 0.0)) {
     fail("max_solve_time_s", o.max_solve_time_s, "must be finite and >= 0 (0 = no limit)");
   }
@@ -106,11 +122,27 @@ void validateSolver(const MpcOptions& o) {
 
 }  // namespace
 
+MpcOptions MpcOptions::resolved() const {
+  MpcOptions r = *this;
+  if (r.algorithm == MpcAlgorithm::kAuto) {  // L-BFGS after Gauss-Newton steps (unicycle only)
+    r.algorithm = lbfgsApplies(r) && r.model == MpcModel::kUnicycle ? MpcAlgorithm::kLbfgs
+                                                                    : MpcAlgorithm::kSlsqp;
+  }
+  if (r.max_evaluations == 0) {
+    r.max_evaluations = r.algorithm == MpcAlgorithm::kLbfgs
+                            ? kAutoEvaluationsBase + kAutoEvaluationsPerStep * r.horizon
+                            : kAutoEvaluationsDense;
+  }
+  return r;
+}
+
 void MpcOptions::validate(double control_period_s) const {
   if (!(std::isfinite(control_period_s) && control_period_s > 0.0)) {
     fail("control_period", control_period_s, "must be finite and > 0");
   }
-  if (horizon < 1 || horizon > 1000) fail("horizon", horizon, "must be in [1, 1000]");
+  if (horizon < 1 || horizon > kMaxHorizon) {
+    fail("horizon", horizon, "must be in [1, " + std::to_string(kMaxHorizon) + "]");
+  }
   if (dt_pred != 0.0) {
     const double ratio = dt_pred / control_period_s;
     if (!(std::isfinite(dt_pred) && dt_pred > 0.0) || ratio < 1.0 - 1e-9 ||

@@ -22,7 +22,8 @@ void MpcProblem::gaussNewtonHessian(const Eigen::Matrix2Xd& U, Eigen::MatrixXd& 
   for (int j = 0; j < n_; ++j) {
     Twist2 gradient;
     Eigen::Matrix2d K;
-    incrementModel(U.col(j) - (j == 0 ? u_prev_ : Twist2(U.col(j - 1))), gradient, K);
+    const Twist2 du = U.col(j) - (j == 0 ? u_prev_ : Twist2(U.col(j - 1)));
+    incrementModel(du, slackSide(du), gradient, K);
     H.block<2, 2>(2 * j, 2 * j) += K;
     if (j > 0) {
       H.block<2, 2>(2 * (j - 1), 2 * (j - 1)) += K;

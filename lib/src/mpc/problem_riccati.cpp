@@ -23,27 +23,49 @@ using Mat72 = Eigen::Matrix<double, 7, 2>;
 
 }  // namespace
 
-// Gradient and curvature of the increment term of step j at du (eq. 22 with the eliminated slack).
-void MpcProblem::incrementModel(const Twist2& du, Twist2& gradient,
-                                Eigen::Matrix2d& curvature) const {
-  const Eigen::Matrix2d& Y = options_.Y;
-  gradient = 2.0 * (Y * du);
-  curvature = 2.0 * Y;
-  const Twist2 gamma = relaxingFactor(du);
-  const Twist2 wg = 2.0 * (options_.W * gamma);
+Eigen::Array<signed char, 2, 1> MpcProblem::slackSide(const Twist2& du) const {
+  Eigen::Array<signed char, 2, 1> side;
   for (int c = 0; c < 2; ++c) {
-    if (du(c) > options_.du_max(c)) {
-      gradient(c) += wg(c) / options_.c_max(c);
-      curvature(c, c) += 2.0 * options_.W(c, c) / (options_.c_max(c) * options_.c_max(c));
-    }
-    if (du(c) < options_.du_min(c)) {
-      gradient(c) += wg(c) / options_.c_min(c);
-      curvature(c, c) += 2.0 * options_.W(c, c) / (options_.c_min(c) * options_.c_min(c));
-    }
+    side(c) = du(c) > options_.du_max(c) ? 1 : (du(c) < options_.du_min(c) ? -1 : 0);
+  }
+  return side;
+}
+
+void MpcProblem::slackSides(const Eigen::Matrix2Xd& U, ActiveSet& sides) const {
+  sides.resize(2, n_);
+  for (int j = 0; j < n_; ++j) {
+    sides.col(j) = slackSide(U.col(j) - (j == 0 ? u_prev_ : Twist2(U.col(j - 1))));
   }
 }
 
-bool MpcProblem::gaussNewtonStep(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd& step) {
+// Gradient and curvature of the increment term of step j at du (eq. 22 with the eliminated
+// slack): on its side, gamma_c = (du_c - bound_c) / c_c, also where du_c is within the bound (the
+// quadratic continued), so that a model taken on the sides of the step's end point is exact.
+void MpcProblem::incrementModel(const Twist2& du, const Eigen::Array<signed char, 2, 1>& side,
+                                Twist2& gradient, Eigen::Matrix2d& curvature) const {
+  const Eigen::Matrix2d& Y = options_.Y;
+  gradient = 2.0 * (Y * du);
+  curvature = 2.0 * Y;
+  Twist2 gamma = Twist2::Zero(), c_side = Twist2::Ones();
+  for (int c = 0; c < 2; ++c) {
+    if (side(c) > 0) {
+      c_side(c) = options_.c_max(c);
+      gamma(c) = (du(c) - options_.du_max(c)) / c_side(c);
+    } else if (side(c) < 0) {
+      c_side(c) = options_.c_min(c);
+      gamma(c) = (du(c) - options_.du_min(c)) / c_side(c);
+    }
+  }
+  const Twist2 wg = 2.0 * (options_.W * gamma);
+  for (int c = 0; c < 2; ++c) {
+    if (side(c) == 0) continue;
+    gradient(c) += wg(c) / c_side(c);
+    curvature(c, c) += 2.0 * options_.W(c, c) / (c_side(c) * c_side(c));
+  }
+}
+
+bool MpcProblem::gaussNewtonStep(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd& step,
+                                 const ActiveSet* sides, const ActiveSet* held, double damping) {
   if (!unicycle_ || literal_) return false;
   rollout(U, true);
   if (step.cols() != n_) step.resize(2, n_);
@@ -70,7 +92,9 @@ bool MpcProblem::gaussNewtonStep(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd& st
     G.bottomRows<2>().setIdentity();
     Twist2 r;
     Eigen::Matrix2d K;
-    incrementModel(U.col(j) - (j == 0 ? u_prev_ : Twist2(U.col(j - 1))), r, K);
+    const Twist2 du = U.col(j) - (j == 0 ? u_prev_ : Twist2(U.col(j - 1)));
+    incrementModel(du, sides ? Eigen::Array<signed char, 2, 1>(sides->col(j)) : slackSide(du), r,
+                   K);
     // Q-function in (z_j, u_j) with du = u - E z (E picks dU_{j-1}; zero at j = 0).
     const Mat72 PG = P * G;
     Eigen::Matrix2d Huu = K + G.transpose() * PG;
@@ -83,7 +107,13 @@ bool MpcProblem::gaussNewtonStep(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd& st
       Hzz.bottomRightCorner<2, 2>() += K;
       hz.tail<2>() -= r;
     }
-    Huu.diagonal().array() += 1e-12 * (1.0 + Huu.diagonal().maxCoeff());
+    const double scale = 1.0 + Huu.diagonal().maxCoeff();
+    Huu.diagonal().array() += 1e-12 * scale + damping;
+    if (held) {  // a held input gets a stiff curvature and no pull: its step is ~1e-10 of others
+      for (int c = 0; c < 2; ++c) {
+        if ((*held)(c, j) != 0) Huu(c, c) += 1e10 * scale;
+      }
+    }
     const Eigen::LLT<Eigen::Matrix2d> llt(Huu);
     const Eigen::Matrix<double, 2, 7> Kfb = llt.solve(Huz);
     const Twist2 kff = llt.solve(hu);

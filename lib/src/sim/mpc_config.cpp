@@ -45,7 +45,8 @@ MpcOptions mpcOptionsFromConfig(const Config& c) {
       c.getString(sec, "formulation"),
       {{"reduced", MpcFormulation::kReduced}, {"literal", MpcFormulation::kLiteral}});
   o.algorithm =
-      pick<MpcAlgorithm>(c.getString(sec, "algorithm"), {{"slsqp", MpcAlgorithm::kSlsqp},
+      pick<MpcAlgorithm>(c.getString(sec, "algorithm"), {{"auto", MpcAlgorithm::kAuto},
+                                                         {"slsqp", MpcAlgorithm::kSlsqp},
                                                          {"mma", MpcAlgorithm::kMma},
                                                          {"ccsaq", MpcAlgorithm::kCcsaq},
                                                          {"auglag", MpcAlgorithm::kAuglag},

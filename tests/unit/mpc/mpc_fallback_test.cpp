@@ -23,7 +23,12 @@ enum class Fake { kReal, kFail, kThrow, kBudgetUnchanged, kNaN };
 class ScriptedBackend final : public SolverBackend {
  public:
   ScriptedBackend(std::vector<Fake> script, int* calls)
-      : script_(std::move(script)), calls_(calls), real_(makeNloptBackend(MpcOptions{})) {}
+      : script_(std::move(script)), calls_(calls), real_(makeNloptBackend(slsqp())) {}
+  static MpcOptions slsqp() {
+    MpcOptions o;
+    o.algorithm = MpcAlgorithm::kSlsqp;
+    return o;
+  }
 
   SolveSummary minimize(NlpCallbacks& problem, Eigen::VectorXd& x, const Eigen::VectorXd& lower,
                         const Eigen::VectorXd& upper) override {
@@ -73,7 +78,13 @@ class Fallback : public ::testing::Test {
     return in;
   }
 
-  MpcOptions options_;
+  // The scripted backend plays the solve; the Gauss-Newton start would move the start plan the
+  // tests check against.
+  MpcOptions options_ = [] {
+    MpcOptions o;
+    o.gauss_newton_iterations = 0;
+    return o;
+  }();
   int calls_ = 0;
   LineReference line_{Pose2(0.0, 0.0, 0.0), 0.3};
   std::vector<ReferenceSample> preview_;

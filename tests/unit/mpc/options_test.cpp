@@ -93,8 +93,41 @@ TEST(MpcOptions, RejectsLbfgsWithConstraints) {
       "algorithm");
 }
 
+TEST(MpcOptions, HorizonAboveTheDenseLimitNeedsLbfgs) {
+  MpcOptions o;
+  o.horizon = 80;
+  EXPECT_NO_THROW(o.validate(0.02));  // auto: lbfgs for the reduced unicycle problem
+  EXPECT_EQ(o.resolved().algorithm, MpcAlgorithm::kLbfgs);
+  expectRejected([](MpcOptions& p) { p.horizon = MpcOptions::kMaxHorizon + 1; }, "horizon");
+  expectRejected(
+      [](MpcOptions& p) {
+        p.horizon = MpcOptions::kMaxDenseHorizon + 1;
+        p.algorithm = MpcAlgorithm::kSlsqp;
+      },
+      "horizon");
+  expectRejected(
+      [](MpcOptions& p) {
+        p.horizon = MpcOptions::kMaxDenseHorizon + 1;
+        p.state_bounds = true;  // auto resolves to slsqp
+      },
+      "horizon");
+}
+
+TEST(MpcOptions, AutoResolvesToLbfgsOnlyWhereGaussNewtonApplies) {
+  MpcOptions o;
+  EXPECT_EQ(o.resolved().algorithm, MpcAlgorithm::kLbfgs);
+  EXPECT_EQ(o.resolved().max_evaluations,
+            MpcOptions::kAutoEvaluationsBase + MpcOptions::kAutoEvaluationsPerStep * o.horizon);
+  o.model = MpcModel::kPolar;
+  EXPECT_EQ(o.resolved().algorithm, MpcAlgorithm::kSlsqp);
+  o.model = MpcModel::kUnicycle;
+  o.formulation = MpcFormulation::kLiteral;
+  EXPECT_EQ(o.resolved().algorithm, MpcAlgorithm::kSlsqp);
+}
+
 TEST(MpcOptions, RejectsBadSolverSettings) {
-  expectRejected([](MpcOptions& o) { o.max_evaluations = 0; }, "max_evaluations");
+  expectRejected([](MpcOptions& o) { o.max_evaluations = -1; }, "max_evaluations");
+  expectRejected([](MpcOptions& o) { o.gauss_newton_iterations = 51; }, "gauss_newton_iterations");
   expectRejected([](MpcOptions& o) { o.max_solve_time_s = -1.0; }, "max_solve_time_s");
   expectRejected(
       [](MpcOptions& o) {

@@ -67,8 +67,15 @@ INSTANTIATE_TEST_SUITE_P(Algorithms, NloptBackendTest,
                                            MpcAlgorithm::kCcsaq, MpcAlgorithm::kAuglag),
                          [](const auto& param_info) { return algorithmName(param_info.param); });
 
-TEST(NloptBackend, ReportsMaxEvaluationsWithBestIterate) {
+// These problems have inequality constraints: SLSQP (the default resolves to L-BFGS, box only).
+MpcOptions slsqp() {
   MpcOptions o;
+  o.algorithm = MpcAlgorithm::kSlsqp;
+  return o;
+}
+
+TEST(NloptBackend, ReportsMaxEvaluationsWithBestIterate) {
+  MpcOptions o = slsqp();
   o.max_evaluations = 3;
   o.xtol_rel = 1e-14;
   auto backend = makeNloptBackend(o);
@@ -83,7 +90,7 @@ TEST(NloptBackend, ReportsMaxEvaluationsWithBestIterate) {
 }
 
 TEST(NloptBackend, NonFiniteCostIsInvalidProblem) {
-  auto backend = makeNloptBackend(MpcOptions{});
+  auto backend = makeNloptBackend(slsqp());
   SmallNlp p(100.0, true);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
   const SolveSummary s = backend->minimize(p, x, Eigen::VectorXd::Constant(2, -5.0),
@@ -93,7 +100,7 @@ TEST(NloptBackend, NonFiniteCostIsInvalidProblem) {
 }
 
 TEST(NloptBackend, InfeasibleConstraintsAreReported) {
-  auto backend = makeNloptBackend(MpcOptions{});
+  auto backend = makeNloptBackend(slsqp());
   SmallNlp p(-20.0);  // x0 + x1 <= -20 is impossible inside the box [-5, 5]^2
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
   const SolveSummary s = backend->minimize(p, x, Eigen::VectorXd::Constant(2, -5.0),

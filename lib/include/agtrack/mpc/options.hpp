@@ -21,7 +21,9 @@ enum class MpcFormulation {
 
 /// NLopt local algorithm (all gradient based).
 enum class MpcAlgorithm {
-  kSlsqp,   ///< LD_SLSQP (default)
+  kAuto,    ///< kLbfgs for kUnicycle kReduced without state bounds (after Gauss-Newton steps),
+            ///< else kSlsqp (default)
+  kSlsqp,   ///< LD_SLSQP
   kMma,     ///< LD_MMA
   kCcsaq,   ///< LD_CCSAQ
   kAuglag,  ///< AUGLAG with LD_SLSQP as the inner solver
@@ -76,7 +78,7 @@ struct MpcOptions {
   Eigen::Vector3d p_max{1.0, 1.0, 3.0};
 
   MpcFormulation formulation = MpcFormulation::kReduced;
-  MpcAlgorithm algorithm = MpcAlgorithm::kSlsqp;
+  MpcAlgorithm algorithm = MpcAlgorithm::kAuto;
   /// kReduced with a constraint-capable algorithm (not kLbfgs): solve in z with U = U_ref + P z,
   /// P = L^-T from the Gauss-Newton Hessian L L' at the start plan. Same optimum; SLSQP then
   /// needs a few iterations instead of ~2n (its initial Hessian is the identity). The input box
@@ -85,20 +87,35 @@ struct MpcOptions {
   MpcGradient gradient = MpcGradient::kAnalytic;
   double xtol_rel = 1e-6;
   double ftol_rel = 1e-10;
-  /// Cost evaluations per solve. Tracking steps need 3-10; start-up transients with active
-  /// slack up to ~550 (measured, SLSQP preconditioned, n = 20, 0.14 m offset from rest).
-  int max_evaluations = 1000;
+  /// Cost evaluations per NLopt solve (a step has one, or two with the cold-start retry; the
+  /// Gauss-Newton refinement adds at most 8 per iteration). 0 = derived: with kLbfgs from the
+  /// horizon, kAutoEvaluationsBase + kAutoEvaluationsPerStep n (tracking steps need 3-10, a
+  /// start-up transient after the Gauss-Newton steps up to ~50 at n = 20); with the other
+  /// algorithms kAutoEvaluationsDense (SLSQP needs up to ~550 in transients, the polar model
+  /// more). Reaching the cap is fallback rung 1 (the best iterate).
+  int max_evaluations = 0;
+  static constexpr int kAutoEvaluationsBase = 100;
+  static constexpr int kAutoEvaluationsPerStep = 5;
+  static constexpr int kAutoEvaluationsDense = 1000;
   double max_solve_time_s = 0.0;  ///< wall budget per solve; 0 = none
   bool warm_start = true;         ///< start from the shifted previous plan
   /// Gauss-Newton iterations (Riccati steps, O(n) each, with a projected backtracking line
   /// search on the exact cost) that improve the start plan before NLopt solves from it
   /// (kReduced unicycle without state bounds; 0 = none).
-  int gauss_newton_iterations = 0;
+  int gauss_newton_iterations = 20;
   Integration integration = Integration::kEuler;  ///< unicycle prediction (eq. 1 is Euler)
   /// The controller's belief about the actuator lag [s] (controller.assumed_lag_tau_s): with
   /// tau > 0 the unicycle prediction carries the velocity as a state, driven by the plan through
   /// the first-order lag (model/actuator.hpp). 0 = the velocity follows the command at once.
   double lag_tau_s = 0.0;
+
+  /// Largest horizon of the dense algorithms (all but kLbfgs): their subproblem is O(n^3).
+  static constexpr int kMaxDenseHorizon = 50;
+  /// Largest horizon with kLbfgs (O(n) per evaluation and Gauss-Newton step).
+  static constexpr int kMaxHorizon = 400;
+
+  /// These options with kAuto and max_evaluations = 0 resolved.
+  MpcOptions resolved() const;
 
   /// Throws std::invalid_argument "mpc.<key> = <value>: <rule>" for the first broken rule.
   /// `control_period_s` is T: dt_pred must be 0 or a positive integer multiple of it.

@@ -67,11 +67,21 @@ class MpcProblem final : public NlpCallbacks {
   /// at U, with the slack terms of the increments that are beyond their bounds at U. Used to
   /// precondition the solver (mpc/preconditioned.hpp); writes into a preallocated H.
   void gaussNewtonHessian(const Eigen::Matrix2Xd& U, Eigen::MatrixXd& H);
-  /// kReduced unicycle: the Gauss-Newton step at U (the minimiser of the quadratic model with
-  /// the exact gradient and gaussNewtonHessian's curvature, box bounds ignored), by a Riccati
-  /// recursion in O(n) (problem_riccati.cpp). Returns false (step unset) for other problems or a
-  /// non-finite step. Does not allocate.
-  bool gaussNewtonStep(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd& step);
+  /// Per step j and channel c: which side of the increment bound (+1 du_max, -1 du_min, 0 none)
+  /// the slack term of the Gauss-Newton model is taken on (its value at U extended
+  /// quadratically), and which inputs are held at their box bound (nonzero = step 0).
+  using ActiveSet = Eigen::Array<signed char, 2, Eigen::Dynamic>;
+  /// Sides of the increment bounds that plan U is beyond (0 where du is within them).
+  void slackSides(const Eigen::Matrix2Xd& U, ActiveSet& sides) const;
+  /// kReduced unicycle: the Gauss-Newton step at U, the minimiser of the quadratic model with
+  /// the exact tracking gradient, the slack terms on `sides` (those of U when null) and the
+  /// inputs marked in `held` kept fixed (none when null), with `damping` added to the curvature
+  /// of every input (Levenberg-Marquardt), by a Riccati recursion in O(n)
+  /// (problem_riccati.cpp). Box bounds are otherwise ignored. Returns false (step unset) for
+  /// other problems or a non-finite step. Does not allocate.
+  bool gaussNewtonStep(const Eigen::Matrix2Xd& U, Eigen::Matrix2Xd& step,
+                       const ActiveSet* sides = nullptr, const ActiveSet* held = nullptr,
+                       double damping = 0.0);
   /// Predicted bounded states S (s x n) of the last cost() or inequalities() call.
   const Eigen::MatrixXd& predictedStates() const { return states_; }
 
@@ -83,8 +93,11 @@ class MpcProblem final : public NlpCallbacks {
   void literalInequalities(const double* x, double* c, double* jac) const;
   void stateInequalities(int row, double* c, double* jac);
   void inputsToVariableGradient(const Eigen::Matrix2Xd& gU, double* grad) const;
-  /// Gradient and Gauss-Newton curvature of the increment term (du' Y du + gamma' W gamma).
-  void incrementModel(const Twist2& du, Twist2& gradient, Eigen::Matrix2d& curvature) const;
+  /// Gradient and Gauss-Newton curvature of the increment term (du' Y du + gamma' W gamma), the
+  /// slack of channel c taken on side(c) (+1 upper, -1 lower, 0 none).
+  void incrementModel(const Twist2& du, const Eigen::Array<signed char, 2, 1>& side,
+                      Twist2& gradient, Eigen::Matrix2d& curvature) const;
+  Eigen::Array<signed char, 2, 1> slackSide(const Twist2& du) const;
 
   MpcOptions options_;
   int n_, s_;
