@@ -61,7 +61,8 @@ void writeRunFolders(const std::string& dir, const std::vector<std::string>& lab
                      const std::vector<Config>& configs, const std::vector<RunOutcome>& outcomes) {
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     writeRunOutputs((fs::path(dir) / labels[i]).string(), outcomes[i].records, outcomes[i].metrics,
-                    configs[i].effectiveIni(), false, false);
+                    configs[i].effectiveIni(), false,
+                    configs[i].getBool("output", "variant_plots"));
   }
 }
 

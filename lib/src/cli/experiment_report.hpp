@@ -12,7 +12,8 @@
 
 namespace agtrack::cli {
 
-/// Each run's own outputs (run.csv, metrics.json, config.ini; no plots) in dir/<label>/.
+/// Each run's own outputs (run.csv, metrics.json, config.ini; plots/ only with
+/// output.variant_plots = true) in dir/<label>/.
 void writeRunFolders(const std::string& dir, const std::vector<std::string>& labels,
                      const std::vector<Config>& configs, const std::vector<RunOutcome>& outcomes);
 

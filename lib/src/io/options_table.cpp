@@ -520,6 +520,9 @@ void addOutputs(std::vector<OptionDef>& t) {
                       "also run without the observer (same disturbance) and report both"));
   t.push_back(boolean("output", "rawlog", "true", "write run.rawlog (MRPT observations-only)"));
   t.push_back(boolean("output", "plots", "true", "write the PNG plots into plots/"));
+  t.push_back(boolean("output", "variant_plots", "false",
+                      "compare: also plot each variant into its own folder (the overlay plots are "
+                      "always drawn; sweep, montecarlo and robustness runs keep no folders)"));
   t.push_back(boolean("output", "record_timing", "true",
                       "write measured solve times (the only run.csv values that differ between "
                       "identical runs)"));

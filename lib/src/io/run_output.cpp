@@ -125,8 +125,12 @@ const std::vector<CsvColumn>& csvColumns() {
 }
 
 std::vector<CsvColumn> csvColumnsFor(const std::vector<StepRecord>& records) {
+  return csvColumnsFor(records.empty() ? 0 : records.front().diagnostics.harmonics);
+}
+
+std::vector<CsvColumn> csvColumnsFor(int harmonics) {
   std::vector<CsvColumn> cols = csvColumns();
-  const int n = records.empty() ? 0 : records.front().diagnostics.harmonics;
+  const int n = harmonics;
   for (int i = 0; i < 2 * n; ++i) {
     const std::string name = "zeta_hat_" + std::to_string(i / 2 + 1) + (i % 2 == 0 ? "_a" : "_b");
     cols.push_back({name, "observer state estimate", [i](const StepRecord& r) {
@@ -159,21 +163,28 @@ std::string csvColumnsMarkdown() {
   return md;
 }
 
+std::string csvHeader(const std::vector<CsvColumn>& columns) {
+  std::string out;
+  for (size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i].name;
+  out += '\n';
+  return out;
+}
+
+void appendCsvRow(std::string& out, const std::vector<CsvColumn>& columns, const StepRecord& r) {
+  char buf[32];
+  for (size_t i = 0; i < columns.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.10g", columns[i].value(r));
+    if (i) out += ',';
+    out += buf;
+  }
+  out += '\n';
+}
+
 std::string renderCsv(const std::vector<StepRecord>& records) {
   const auto cols = csvColumnsFor(records);
-  std::string out;
+  std::string out = csvHeader(cols);
   out.reserve(records.size() * cols.size() * 12);
-  for (size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + cols[i].name;
-  out += '\n';
-  char buf[32];
-  for (const auto& r : records) {
-    for (size_t i = 0; i < cols.size(); ++i) {
-      std::snprintf(buf, sizeof buf, "%.10g", cols[i].value(r));
-      if (i) out += ',';
-      out += buf;
-    }
-    out += '\n';
-  }
+  for (const auto& r : records) appendCsvRow(out, cols, r);
   return out;
 }
 
@@ -240,32 +251,10 @@ void requireFiniteMetrics(const Metrics& metrics) {
 void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& records,
                      const Metrics& metrics, const std::string& effective_ini, bool write_rawlog,
                      bool write_plots) {
-  requireFiniteMetrics(metrics);
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw std::runtime_error(out_dir + ": cannot create output folder: " + ec.message());
-  const fs::path dir(out_dir);
-  // Stale outputs of an earlier run must not survive next to a new, partial one.
-  for (const char* name : {"metrics.json", "run.csv", "run.rawlog", "config.ini"}) {
-    fs::remove(dir / name, ec);
-  }
-  fs::remove_all(dir / "plots", ec);
-  writeFileAtomically((dir / "config.ini").string(), effective_ini);
-  writeFileAtomically((dir / "run.csv").string(), renderCsv(records));
-  if (write_rawlog) {
-    const std::string tmp = (dir / "run.rawlog.tmp").string();
-    writeRunRawlog(tmp, records, effective_ini);
-    fs::rename(tmp, dir / "run.rawlog", ec);
-    if (ec) throw std::runtime_error((dir / "run.rawlog").string() + ": " + ec.message());
-  }
-  if (write_plots) {
-    const std::string label = fs::path(out_dir).lexically_normal().filename().string();
-    RunTable table = runTableFromRecords(records, label.empty() ? "run" : label);
-    setPlotSettingsFromIni(table, effective_ini);
-    writeRunPlots({table}, (dir / "plots").string());
-  }
-  // metrics.json last: its presence marks a complete run.
-  writeFileAtomically((dir / "metrics.json").string(), metrics.toJson());
+  requireFiniteMetrics(metrics);  // before anything is written
+  RunOutputWriter writer(out_dir, effective_ini, write_rawlog, write_plots);
+  for (const auto& r : records) writer.add(r);
+  writer.finish(metrics);
 }
 
 }  // namespace agtrack

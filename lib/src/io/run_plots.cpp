@@ -150,21 +150,34 @@ const std::vector<PlotSpec>& specs() {
 }
 // clang-format on
 
-// The figures are independent, and rendering and PNG encoding are most of their cost: they are
-// spread over the cores. Every file is the same whatever the thread count.
-void saveAll(const std::vector<RunPlot>& plots, const std::vector<std::string>& paths) {
-  std::vector<std::exception_ptr> errors(plots.size());
+bool specWanted(const PlotSpec& spec, const rp::Runs& runs) {
+  return rp::anyHas(runs, spec.needs) && (!spec.wanted || spec.wanted(runs));
+}
+
+RunPlot drawSpec(const PlotSpec& spec, const rp::Runs& runs) {
+  RunPlot plot{spec.file, Figure(spec.rows, spec.cols, spec.width, spec.height)};
+  spec.draw(plot.figure, runs);
+  return plot;
+}
+
+// The figures are independent, and drawing, rendering and PNG encoding are all of their cost:
+// they are spread over the cores, each figure drawn by the thread that saves it and dropped once
+// saved, so only one figure per thread is in memory. Every file is the same whatever the thread
+// count.
+void saveAll(const std::vector<const PlotSpec*>& wanted, const rp::Runs& runs,
+             const std::vector<std::string>& paths) {
+  std::vector<std::exception_ptr> errors(wanted.size());
   std::atomic<size_t> next{0};
   const auto work = [&] {
-    for (size_t i = next++; i < plots.size(); i = next++) {
+    for (size_t i = next++; i < wanted.size(); i = next++) {
       try {
-        plots[i].figure.savePng(paths[i]);
+        drawSpec(*wanted[i], runs).figure.savePng(paths[i]);
       } catch (...) {
         errors[i] = std::current_exception();
       }
     }
   };
-  const size_t threads = std::min<size_t>(std::thread::hardware_concurrency(), plots.size());
+  const size_t threads = std::min<size_t>(std::thread::hardware_concurrency(), wanted.size());
   std::vector<std::thread> pool;
   for (size_t t = 1; t < threads; ++t) {
     try {
@@ -186,25 +199,26 @@ std::vector<RunPlot> buildRunPlots(const std::vector<RunTable>& runs) {
   if (runs.empty()) throw std::invalid_argument("run plots: no runs to plot");
   std::vector<RunPlot> plots;
   for (const auto& spec : specs()) {
-    if (!rp::anyHas(runs, spec.needs) || (spec.wanted && !spec.wanted(runs))) continue;
-    RunPlot plot{spec.file, Figure(spec.rows, spec.cols, spec.width, spec.height)};
-    spec.draw(plot.figure, runs);
-    plots.push_back(std::move(plot));
+    if (specWanted(spec, runs)) plots.push_back(drawSpec(spec, runs));
   }
   return plots;
 }
 
 std::vector<std::string> writeRunPlots(const std::vector<RunTable>& runs,
                                        const std::string& out_dir) {
-  const std::vector<RunPlot> plots = buildRunPlots(runs);
+  if (runs.empty()) throw std::invalid_argument("run plots: no runs to plot");
+  std::vector<const PlotSpec*> wanted;
+  for (const auto& spec : specs()) {
+    if (specWanted(spec, runs)) wanted.push_back(&spec);
+  }
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create plot folder: " + ec.message());
   std::vector<std::string> written;
-  for (const auto& plot : plots) {
-    written.push_back((std::filesystem::path(out_dir) / plot.file).string());
+  for (const PlotSpec* spec : wanted) {
+    written.push_back((std::filesystem::path(out_dir) / spec->file).string());
   }
-  saveAll(plots, written);
+  saveAll(wanted, runs, written);
   return written;
 }
 

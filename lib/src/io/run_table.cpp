@@ -1,5 +1,6 @@
 #include "agtrack/io/run_table.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -142,6 +143,49 @@ RunTable runTableFromRecords(const std::vector<StepRecord>& records, const std::
     for (const auto& r : records) values.push_back(column.value(r));
     table.addColumn(column.name, std::move(values));
   }
+  return table;
+}
+
+RunTableRecorder::RunTableRecorder(std::string label, std::size_t max_rows)
+    : label_(std::move(label)), max_rows_(std::max<std::size_t>(2, max_rows)) {}
+
+void RunTableRecorder::keep(const StepRecord& r) {
+  if (columns_.empty()) {
+    columns_ = csvColumnsFor(r.diagnostics.harmonics);
+    data_.resize(columns_.size());
+    for (auto& d : data_) d.reserve(std::min<std::size_t>(max_rows_, 4096));
+  }
+  for (std::size_t c = 0; c < columns_.size(); ++c) data_[c].push_back(columns_[c].value(r));
+}
+
+void RunTableRecorder::add(const StepRecord& r) {
+  const std::size_t k = steps_++;
+  last_ = r;
+  if (k % stride_ != 0) return;
+  if (!data_.empty() && data_.front().size() == max_rows_) {
+    for (auto& column : data_) {  // keep the even rows: the multiples of the doubled stride
+      for (std::size_t i = 0; 2 * i < column.size(); ++i) column[i] = column[2 * i];
+      column.resize((column.size() + 1) / 2);
+    }
+    stride_ *= 2;
+    if (k % stride_ != 0) return;
+  }
+  keep(r);
+}
+
+RunTable RunTableRecorder::finish() {
+  if (steps_ > 0 && (steps_ - 1) % stride_ != 0) keep(last_);  // the run's end is always drawn
+  RunTable table;
+  table.label = label_;
+  if (columns_.empty()) columns_ = csvColumns();
+  data_.resize(columns_.size());
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    table.addColumn(columns_[c].name, std::move(data_[c]));
+  }
+  columns_.clear();
+  data_.clear();
+  steps_ = 0;
+  stride_ = 1;
   return table;
 }
 

@@ -37,90 +37,82 @@ std::string Metrics::toJson() const {
   return o.str();
 }
 
-namespace {
+void TrackingMetricsAccumulator::ErrorSums::add(const StepRecord& r) {
+  pos2 += r.position_error * r.position_error;
+  lon2 += r.error(0) * r.error(0);
+  lat2 += r.error(1) * r.error(1);
+  head2 += r.error(2) * r.error(2);
+  pos_max = std::max(pos_max, r.position_error);
+  ++n;
+}
 
-struct ErrorSums {
-  double pos2 = 0, lat2 = 0, lon2 = 0, head2 = 0, pos_max = 0;
-  int n = 0;
-  void add(const StepRecord& r) {
-    pos2 += r.position_error * r.position_error;
-    lon2 += r.error(0) * r.error(0);
-    lat2 += r.error(1) * r.error(1);
-    head2 += r.error(2) * r.error(2);
-    pos_max = std::max(pos_max, r.position_error);
-    ++n;
-  }
-  void write(Metrics& m, const std::string& suffix) const {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    auto rms = [&](double s) { return n > 0 ? std::sqrt(s / n) : nan; };
-    m.add("rms_position_error_m" + suffix, rms(pos2));
-    m.add("max_position_error_m" + suffix, n > 0 ? pos_max : nan);
-    m.add("rms_lateral_error_m" + suffix, rms(lat2));
-    m.add("rms_longitudinal_error_m" + suffix, rms(lon2));
-    m.add("rms_heading_error_rad" + suffix, rms(head2));
-  }
-};
+void TrackingMetricsAccumulator::ErrorSums::write(Metrics& m, const std::string& suffix) const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto rms = [&](double s) { return n > 0 ? std::sqrt(s / n) : nan; };
+  m.add("rms_position_error_m" + suffix, rms(pos2));
+  m.add("max_position_error_m" + suffix, n > 0 ? pos_max : nan);
+  m.add("rms_lateral_error_m" + suffix, rms(lat2));
+  m.add("rms_longitudinal_error_m" + suffix, rms(lon2));
+  m.add("rms_heading_error_rad" + suffix, rms(head2));
+}
 
-}  // namespace
+TrackingMetricsAccumulator::TrackingMetricsAccumulator(double period_s, double steady_state_start_s)
+    : period_s_(period_s), steady_state_start_s_(steady_state_start_s) {}
 
-Metrics trackingMetrics(const std::vector<StepRecord>& records, double period_s,
-                        double steady_state_start_s) {
-  ErrorSums all, steady;
-  double effort = 0.0, variation = 0.0;
-  Eigen::Vector2d sum_ss = Eigen::Vector2d::Zero(), sum2_ss = Eigen::Vector2d::Zero();
-  int saturated = 0;
-  for (size_t i = 0; i < records.size(); ++i) {
-    const StepRecord& r = records[i];
-    all.add(r);
-    if (r.t >= steady_state_start_s - 1e-9) {
-      steady.add(r);
-      sum_ss += r.applied;
-      sum2_ss += r.applied.cwiseProduct(r.applied);
-    }
-    effort += r.applied.squaredNorm() * period_s;
-    if (i > 0) variation += (r.applied - records[i - 1].applied).lpNorm<1>();
-    saturated += r.saturated ? 1 : 0;
+void TrackingMetricsAccumulator::add(const StepRecord& r) {
+  all_.add(r);
+  if (r.t >= steady_state_start_s_ - 1e-9) {
+    steady_.add(r);
+    sum_ss_ += r.applied;
+    sum2_ss_ += r.applied.cwiseProduct(r.applied);
   }
+  effort_ += r.applied.squaredNorm() * period_s_;
+  if (steps_ > 0) variation_ += (r.applied - last_applied_).lpNorm<1>();
+  last_applied_ = r.applied;
+  saturated_ += r.saturated ? 1 : 0;
+  ++steps_;
+  solver_.add(r.diagnostics);
+}
+
+Metrics TrackingMetricsAccumulator::finish() const {
   Metrics m;
-  m.add("steps", static_cast<double>(records.size()));
-  m.add("duration_s", static_cast<double>(records.size()) * period_s);
-  m.add("steady_state_start_s", steady_state_start_s);
-  m.add("steady_state_steps", steady.n);
-  all.write(m, "");
-  steady.write(m, "_ss");
-  m.add("control_effort", effort);
-  m.add("control_variation", variation);
-  m.add("saturated_steps", saturated);
+  m.add("steps", static_cast<double>(steps_));
+  m.add("duration_s", static_cast<double>(steps_) * period_s_);
+  m.add("steady_state_start_s", steady_state_start_s_);
+  m.add("steady_state_steps", steady_.n);
+  all_.write(m, "");
+  steady_.write(m, "_ss");
+  m.add("control_effort", effort_);
+  m.add("control_variation", variation_);
+  m.add("saturated_steps", saturated_);
   // Spread of the applied command over the steady state: a limit cycle shows here.
-  const double n_ss = std::max(1, steady.n);
-  const Eigen::Vector2d var = (sum2_ss / n_ss - (sum_ss / n_ss).cwiseAbs2()).cwiseMax(0.0);
+  const double n_ss = std::max(1, steady_.n);
+  const Eigen::Vector2d var = (sum2_ss_ / n_ss - (sum_ss_ / n_ss).cwiseAbs2()).cwiseMax(0.0);
   m.add("std_v_ss", std::sqrt(var(0)));
   m.add("std_w_ss", std::sqrt(var(1)));
-  addSolverMetrics(records, m);
+  solver_.write(m);
   return m;
 }
 
-void addSolverMetrics(const std::vector<StepRecord>& records, Metrics& m) {
-  std::vector<double> times, evaluations;
-  times.reserve(records.size());
-  evaluations.reserve(records.size());
-  int rungs[5] = {0, 0, 0, 0, 0};
-  int not_ok = 0, slack_steps = 0, guarded = 0;
-  double slack_sum = 0.0;
-  for (const auto& r : records) {
-    const ControlDiagnostics& d = r.diagnostics;
-    times.push_back(d.solve_time_s);
-    evaluations.push_back(d.iterations);
-    if (d.fallback_rung >= 0 && d.fallback_rung <= 4) ++rungs[d.fallback_rung];
-    not_ok += d.solver_status != 0;
-    slack_steps += d.slack.sum() > 0.0;
-    slack_sum += d.slack.sum();
-    guarded += d.feedforward_guarded;
-  }
+void SolverMetricsAccumulator::add(const ControlDiagnostics& d) {
+  times_.push_back(d.solve_time_s);
+  evaluations_.push_back(d.iterations);
+  if (d.fallback_rung >= 0 && d.fallback_rung <= 4) ++rungs_[d.fallback_rung];
+  not_ok_ += d.solver_status != 0;
+  slack_steps_ += d.slack.sum() > 0.0;
+  slack_sum_ += d.slack.sum();
+  guarded_ += d.feedforward_guarded;
+}
+
+void SolverMetricsAccumulator::write(Metrics& m) const {
+  std::vector<double> times = times_;
+  std::vector<int> evaluations = evaluations_;
   std::sort(times.begin(), times.end());
   std::sort(evaluations.begin(), evaluations.end());
-  auto pct = [](const std::vector<double>& v, double q) {
-    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
+  auto pct = [](const auto& v, double q) {
+    return v.empty()
+               ? 0.0
+               : static_cast<double>(v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))]);
   };
   m.add("solve_time_median_s", pct(times, 0.5));
   m.add("solve_time_p99_s", pct(times, 0.99));
@@ -128,12 +120,25 @@ void addSolverMetrics(const std::vector<StepRecord>& records, Metrics& m) {
   m.add("evaluations_median", pct(evaluations, 0.5));
   m.add("evaluations_p99", pct(evaluations, 0.99));
   m.add("evaluations_max", evaluations.empty() ? 0.0 : evaluations.back());
-  m.add("solver_not_ok_steps", not_ok);
-  for (int i = 1; i <= 4; ++i) m.add("fallback_rung" + std::to_string(i) + "_steps", rungs[i]);
-  m.add("fallback_steps", rungs[1] + rungs[2] + rungs[3] + rungs[4]);
-  m.add("slack_active_steps", slack_steps);
-  m.add("slack_sum", slack_sum);
-  m.add("feedforward_guarded_steps", guarded);
+  m.add("solver_not_ok_steps", not_ok_);
+  for (int i = 1; i <= 4; ++i) m.add("fallback_rung" + std::to_string(i) + "_steps", rungs_[i]);
+  m.add("fallback_steps", rungs_[1] + rungs_[2] + rungs_[3] + rungs_[4]);
+  m.add("slack_active_steps", slack_steps_);
+  m.add("slack_sum", slack_sum_);
+  m.add("feedforward_guarded_steps", guarded_);
+}
+
+Metrics trackingMetrics(const std::vector<StepRecord>& records, double period_s,
+                        double steady_state_start_s) {
+  TrackingMetricsAccumulator acc(period_s, steady_state_start_s);
+  for (const auto& r : records) acc.add(r);
+  return acc.finish();
+}
+
+void addSolverMetrics(const std::vector<StepRecord>& records, Metrics& m) {
+  SolverMetricsAccumulator acc;
+  for (const auto& r : records) acc.add(r.diagnostics);
+  acc.write(m);
 }
 
 }  // namespace agtrack

@@ -40,8 +40,9 @@ void work(BatchState& s) {
     const std::size_t i = s.next.fetch_add(1);
     if (i >= s.configs.size()) return;
     try {
-      s.outcomes[i] = runScenario(s.configs[i]);
-      if (!s.keep_records) std::vector<StepRecord>().swap(s.outcomes[i].records);
+      // Without records the run streams to nowhere: its memory stays that of one step.
+      s.outcomes[i] = s.keep_records ? runScenario(s.configs[i])
+                                     : runScenario(s.configs[i], {}, {}, [](const StepRecord&) {});
       reportDone(s);
     } catch (...) {
       s.errors[i] = std::current_exception();

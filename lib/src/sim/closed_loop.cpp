@@ -49,14 +49,12 @@ PlantDisturbance plantDisturbance(const DisturbanceOptions& d, double T) {
 
 }  // namespace
 
-std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Reference& reference,
-                                      Controller& controller, DiffDrivePlant& plant) {
+void runClosedLoop(const LoopOptions& options, const Reference& reference, Controller& controller,
+                   DiffDrivePlant& plant, const StepSink& sink) {
   const DisturbanceOptions& dist = options.disturbance;
   PlantDisturbance truth = plantDisturbance(dist, options.period_s);
   PoseSensor sensor(dist);
   const int n = static_cast<int>(std::llround(options.duration_s / options.period_s));
-  std::vector<StepRecord> records;
-  records.reserve(static_cast<size_t>(n));
   ControlContext ctx;
   ctx.period = options.period_s;
   ctx.preview_source = &reference;
@@ -97,9 +95,17 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
     ctx.last_command = rec.applied;
     rec.error = referenceFrameError(rec.pose, rec.reference.pose());
     rec.position_error = positionError(rec.pose, rec.reference.pose());
-    records.push_back(rec);
+    sink(rec);
     if (options.progress && (k + 1) % progress_every == 0) options.progress((k + 1.0) / n);
   }
+}
+
+std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Reference& reference,
+                                      Controller& controller, DiffDrivePlant& plant) {
+  std::vector<StepRecord> records;
+  records.reserve(static_cast<size_t>(std::llround(options.duration_s / options.period_s)));
+  runClosedLoop(options, reference, controller, plant,
+                [&records](const StepRecord& r) { records.push_back(r); });
   return records;
 }
 

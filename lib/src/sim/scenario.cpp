@@ -206,65 +206,82 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
 
 namespace {
 
-// The observer's final frequencies, and the post-hoc feed-forward steps that the robot limits
-// clipped.
-void addObserverMetrics(const std::vector<StepRecord>& records, Metrics& m) {
-  int clipped = 0;
-  for (const auto& r : records) {
-    const ControlDiagnostics& d = r.diagnostics;
-    clipped += r.saturated && !d.feedforward_planned && !d.u_feedforward.isZero(0.0);
-  }
-  m.add("feedforward_clipped_steps", clipped);
-  if (records.empty() || records.back().diagnostics.harmonics == 0) return;
-  const ControlDiagnostics& last = records.back().diagnostics;
-  m.add("frequency_scale_hat_final", last.frequency_scale);
-  for (int i = 0; i < last.harmonics; ++i) {
-    m.add("omega_hat_" + std::to_string(i + 1) + "_final_radps",
-          last.omega_hat[static_cast<size_t>(i)]);
-  }
-}
-
 // RMS of d - d_hat and of d, overall and over the steady-state window; the same for the channel
-// disturbance delta (what the feed-forward compensates, bias and unmodelled terms included).
-void addDisturbanceMetrics(const std::vector<StepRecord>& records, double ss_start, Metrics& m) {
-  double e2 = 0, d2 = 0, e2_ss = 0, d2_ss = 0, c2_ss = 0, ce2_ss = 0;
-  int n_ss = 0;
-  for (const auto& r : records) {
-    const double e = r.disturbance - r.diagnostics.d_hat;
-    e2 += e * e;
-    d2 += r.disturbance * r.disturbance;
-    if (r.t >= ss_start - 1e-9) {
-      e2_ss += e * e;
-      d2_ss += r.disturbance * r.disturbance;
-      c2_ss += r.disturbance_channel.squaredNorm();
-      ce2_ss += (r.disturbance_channel - r.diagnostics.channel_estimate).squaredNorm();
-      ++n_ss;
+// disturbance delta (what the feed-forward compensates, bias and unmodelled terms included). Then
+// the observer's final frequencies, and the post-hoc feed-forward steps that the robot limits
+// clipped. Running sums: the run need not be kept.
+class DisturbanceMetricsAccumulator {
+ public:
+  explicit DisturbanceMetricsAccumulator(double ss_start) : ss_start_(ss_start) {}
+
+  void add(const StepRecord& r) {
+    const ControlDiagnostics& d = r.diagnostics;
+    const double e = r.disturbance - d.d_hat;
+    e2_ += e * e;
+    d2_ += r.disturbance * r.disturbance;
+    if (r.t >= ss_start_ - 1e-9) {
+      e2_ss_ += e * e;
+      d2_ss_ += r.disturbance * r.disturbance;
+      c2_ss_ += r.disturbance_channel.squaredNorm();
+      ce2_ss_ += (r.disturbance_channel - d.channel_estimate).squaredNorm();
+      ++n_ss_;
+    }
+    clipped_ += r.saturated && !d.feedforward_planned && !d.u_feedforward.isZero(0.0);
+    last_ = d;
+    ++steps_;
+  }
+
+  void write(Metrics& m) const {
+    const double n = std::max<double>(1.0, static_cast<double>(steps_));
+    m.add("rms_disturbance", std::sqrt(d2_ / n));
+    m.add("rms_disturbance_estimation_error", std::sqrt(e2_ / n));
+    m.add("rms_disturbance_ss", std::sqrt(d2_ss_ / std::max(1, n_ss_)));
+    m.add("rms_disturbance_estimation_error_ss", std::sqrt(e2_ss_ / std::max(1, n_ss_)));
+    m.add("rms_channel_disturbance_ss", std::sqrt(c2_ss_ / std::max(1, n_ss_)));
+    m.add("rms_channel_disturbance_estimation_error_ss", std::sqrt(ce2_ss_ / std::max(1, n_ss_)));
+    m.add("feedforward_clipped_steps", clipped_);
+    if (steps_ == 0 || last_.harmonics == 0) return;
+    m.add("frequency_scale_hat_final", last_.frequency_scale);
+    for (int i = 0; i < last_.harmonics; ++i) {
+      m.add("omega_hat_" + std::to_string(i + 1) + "_final_radps",
+            last_.omega_hat[static_cast<size_t>(i)]);
     }
   }
-  const double n = std::max<double>(1.0, static_cast<double>(records.size()));
-  m.add("rms_disturbance", std::sqrt(d2 / n));
-  m.add("rms_disturbance_estimation_error", std::sqrt(e2 / n));
-  m.add("rms_disturbance_ss", std::sqrt(d2_ss / std::max(1, n_ss)));
-  m.add("rms_disturbance_estimation_error_ss", std::sqrt(e2_ss / std::max(1, n_ss)));
-  m.add("rms_channel_disturbance_ss", std::sqrt(c2_ss / std::max(1, n_ss)));
-  m.add("rms_channel_disturbance_estimation_error_ss", std::sqrt(ce2_ss / std::max(1, n_ss)));
-  addObserverMetrics(records, m);
-}
+
+ private:
+  double ss_start_;
+  double e2_ = 0, d2_ = 0, e2_ss_ = 0, d2_ss_ = 0, c2_ss_ = 0, ce2_ss_ = 0;
+  int n_ss_ = 0, clipped_ = 0;
+  long steps_ = 0;
+  ControlDiagnostics last_;
+};
 
 }  // namespace
 
 RunOutcome runScenario(const Config& config, const std::function<void(double)>& progress,
-                       const std::function<void(size_t)>& load_progress) {
+                       const std::function<void(size_t)>& load_progress, const StepSink& sink) {
   Scenario s = buildScenario(config, load_progress);
   s.loop.progress = progress;
   DiffDrivePlant plant(s.plant, s.loop.period_s);
   RunOutcome out;
-  out.records = runClosedLoop(s.loop, *s.reference, *s.controller, plant);
-  if (!config.getBool("output", "record_timing")) {
-    for (auto& r : out.records) r.diagnostics.solve_time_s = 0.0;  // bit-identical outputs
-  }
-  out.metrics = trackingMetrics(out.records, s.loop.period_s, s.steady_state_start_s);
-  addDisturbanceMetrics(out.records, s.steady_state_start_s, out.metrics);
+  const bool record_timing = config.getBool("output", "record_timing");
+  TrackingMetricsAccumulator tracking(s.loop.period_s, s.steady_state_start_s);
+  DisturbanceMetricsAccumulator disturbance(s.steady_state_start_s);
+  if (!sink)
+    out.records.reserve(static_cast<size_t>(std::llround(s.loop.duration_s / s.loop.period_s)));
+  runClosedLoop(s.loop, *s.reference, *s.controller, plant, [&](const StepRecord& step) {
+    StepRecord r = step;
+    if (!record_timing) r.diagnostics.solve_time_s = 0.0;  // bit-identical outputs
+    tracking.add(r);
+    disturbance.add(r);
+    if (sink) {
+      sink(r);
+    } else {
+      out.records.push_back(r);
+    }
+  });
+  out.metrics = tracking.finish();
+  disturbance.write(out.metrics);
   if (config.getBool("metrics", "compare_without_compensation")) {
     if (!config.getBool("observer", "enabled")) {
       throw ConfigError(config.source() +
@@ -274,7 +291,7 @@ RunOutcome runScenario(const Config& config, const std::function<void(double)>& 
     Config off = config;
     off.set("observer.enabled=false");
     off.set("metrics.compare_without_compensation=false");
-    const RunOutcome without = runScenario(off);
+    const RunOutcome without = runScenario(off, {}, {}, [](const StepRecord&) {});
     const double with_ss = out.metrics.get("rms_position_error_m_ss");
     const double without_ss = without.metrics.get("rms_position_error_m_ss");
     out.metrics.add("rms_position_error_m_ss_without_compensation", without_ss);

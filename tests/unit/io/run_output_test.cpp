@@ -99,6 +99,44 @@ TEST(RunOutput, WritesEveryFileAndNoStagingLeftovers) {
   EXPECT_EQ(slurp(dir / "metrics.json"), "{\n  \"x\": 1\n}\n");
 }
 
+TEST(RunOutput, StreamedRunWritesTheSameFilesAsTheRecordsInMemory) {
+  Config c = Config::embeddedDefault();
+  c.set("simulation.duration_s=1");
+  c.set("metrics.steady_state_start_s=0.5");
+  c.set("output.record_timing=false");
+  const RunOutcome kept = runScenario(c);
+  const fs::path whole = freshDir("whole"), streamed = freshDir("streamed");
+  writeRunOutputs(whole.string(), kept.records, kept.metrics, c.effectiveIni(), true);
+  RunOutcome run;
+  {
+    RunOutputWriter writer(streamed.string(), c.effectiveIni(), true, false);
+    run = runScenario(c, {}, {}, [&](const StepRecord& r) { writer.add(r); });
+    writer.finish(run.metrics);
+  }
+  EXPECT_TRUE(run.records.empty());
+  EXPECT_EQ(run.metrics.toJson(), kept.metrics.toJson());
+  for (const char* f : {"run.csv", "run.rawlog", "metrics.json", "config.ini"}) {
+    EXPECT_EQ(slurp(streamed / f), slurp(whole / f)) << f;
+  }
+  EXPECT_EQ(slurp(streamed / "run.csv"), renderCsv(kept.records));
+  fs::remove_all(whole);
+  fs::remove_all(streamed);
+}
+
+TEST(RunOutput, UnfinishedStreamLeavesNoStagingFilesAndKeepsTheOldRun) {
+  const fs::path dir = freshDir("unfinished");
+  fs::create_directories(dir);
+  std::ofstream(dir / "run.csv") << "t\n0\n";
+  {
+    RunOutputWriter writer(dir.string(), "[simulation]\n", true, false);
+    for (const auto& r : shortRun(0.1)) writer.add(r);
+  }  // destroyed without finish(): a failed run
+  EXPECT_EQ(slurp(dir / "run.csv"), "t\n0\n");
+  EXPECT_FALSE(fs::exists(dir / "run.csv.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "run.rawlog.tmp"));
+  fs::remove_all(dir);
+}
+
 TEST(RunOutput, NonFiniteMetricsAreRefusedBeforeAnythingIsWritten) {
   const fs::path dir = freshDir("diverged");
   Metrics m;

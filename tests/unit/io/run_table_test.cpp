@@ -77,6 +77,34 @@ TEST(RunTable, FromRecordsHasTheCsvColumnsAndValues) {
   EXPECT_TRUE(std::isnan(table.v_max));
 }
 
+TEST(RunTableRecorder, EqualsTheTableOfTheRecordsUpToItsRowCap) {
+  const auto& records = writtenRun().records;
+  RunTableRecorder recorder("sim", records.size());
+  for (const auto& r : records) recorder.add(r);
+  EXPECT_EQ(recorder.stride(), 1u);
+  const RunTable streamed = recorder.finish();
+  const RunTable whole = runTableFromRecords(records, "sim");
+  EXPECT_EQ(streamed.label, whole.label);
+  EXPECT_EQ(streamed.columns, whole.columns);
+  EXPECT_EQ(streamed.data, whole.data);
+}
+
+TEST(RunTableRecorder, KeepsTheMultiplesOfItsStrideAndTheLastStepBeyondTheCap) {
+  const auto& records = writtenRun().records;  // 150 steps
+  RunTableRecorder recorder("sim", 16);
+  for (const auto& r : records) recorder.add(r);
+  const std::size_t stride = recorder.stride();
+  EXPECT_EQ(stride, 16u);  // 150 steps in at most 16 rows: 0, 16, ..., 144
+  const RunTable table = recorder.finish();
+  ASSERT_EQ(table.rows(), 11u);  // 10 multiples of 16 below 150, and step 149
+  for (std::size_t i = 0; i + 1 < table.rows(); ++i) {
+    EXPECT_EQ(table.col("t")[i], records[i * stride].t) << i;
+    EXPECT_EQ(table.col("x")[i], records[i * stride].pose(0)) << i;
+  }
+  EXPECT_EQ(table.col("t").back(), records.back().t);
+  EXPECT_EQ(table.col("omega_hat_6").back(), records.back().diagnostics.omega_hat[5]);
+}
+
 TEST(RunTable, ColThrowsNamingTheMissingColumn) {
   const RunTable table = runTableFromRecords(writtenRun().records, "sim");
   try {

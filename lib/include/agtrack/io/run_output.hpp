@@ -2,6 +2,7 @@
 // Writing a run's outputs: run.csv, run.rawlog, metrics.json, config.ini.
 
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,6 +23,14 @@ struct CsvColumn {
 const std::vector<CsvColumn>& csvColumns();
 /// csvColumns() plus, when the run has an observer, zeta_hat_<i>_a/_b for its N blocks (last).
 std::vector<CsvColumn> csvColumnsFor(const std::vector<StepRecord>& records);
+/// The same for a run whose observer estimates `harmonics` blocks (0: none).
+std::vector<CsvColumn> csvColumnsFor(int harmonics);
+
+/// The run.csv header line (with its newline) of `columns`.
+std::string csvHeader(const std::vector<CsvColumn>& columns);
+/// Appends the run.csv row of `record` (with its newline) to `out`.
+void appendCsvRow(std::string& out, const std::vector<CsvColumn>& columns,
+                  const StepRecord& record);
 
 /// The column reference (Markdown table) generated from csvColumns().
 std::string csvColumnsMarkdown();
@@ -45,6 +54,47 @@ std::string renderCsv(const std::vector<StepRecord>& records);
 void writeRunOutputs(const std::string& out_dir, const std::vector<StepRecord>& records,
                      const Metrics& metrics, const std::string& effective_ini, bool write_rawlog,
                      bool write_plots = false);
+
+/// Writes a run into its folder while it runs, so that no part of the run is held in memory:
+/// run.csv and run.rawlog are streamed step by step into staging names (run.csv.tmp,
+/// run.rawlog.tmp) and the plots keep a bounded table (RunTableRecorder). finish() writes the
+/// same files as writeRunOutputs; a writer destroyed before finish() (a failed run) removes its
+/// staging files and leaves the folder's earlier outputs alone.
+class RunOutputWriter {
+ public:
+  /// Creates `out_dir` if missing. Throws std::runtime_error naming a file it cannot open.
+  RunOutputWriter(const std::string& out_dir, std::string effective_ini, bool write_rawlog,
+                  bool write_plots);
+  ~RunOutputWriter();
+  RunOutputWriter(const RunOutputWriter&) = delete;
+  RunOutputWriter& operator=(const RunOutputWriter&) = delete;
+  /// The next step's record (usable as a StepSink).
+  void add(const StepRecord& record);
+  /// Throws (and leaves the folder's earlier outputs) when a metric is not finite; else moves
+  /// run.csv and run.rawlog into place, writes config.ini, the plots and metrics.json last.
+  void finish(const Metrics& metrics);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes a run's records into a rawlog as they come (see writeRunRawlog for the content).
+class RunRawlogWriter {
+ public:
+  /// Opens `path` (gzip); `comment` becomes the CONFIG comment before the first step.
+  RunRawlogWriter(const std::string& path, std::string comment);
+  ~RunRawlogWriter();
+  RunRawlogWriter(const RunRawlogWriter&) = delete;
+  RunRawlogWriter& operator=(const RunRawlogWriter&) = delete;
+  void add(const StepRecord& record);
+  /// Flushes and closes the file. Throws std::runtime_error naming the path.
+  void close();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// A second agtrack run already holds the output folder.
 class OutputFolderBusy : public std::runtime_error {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "agtrack/io/run_output.hpp"
 #include "agtrack/sim/closed_loop.hpp"
 
 namespace agtrack {
@@ -39,6 +40,32 @@ struct RunTable {
 
 /// The records as a table with exactly the run.csv columns (csvColumns()).
 RunTable runTableFromRecords(const std::vector<StepRecord>& records, const std::string& label);
+
+/// Rows a RunTableRecorder keeps at most by default: runs of up to 4096 steps (81 s at 50 Hz) are
+/// plotted step by step, longer ones at a stride (the figures are 1400-1920 px wide, so at least
+/// 2048 rows, more than one sample per pixel column, are drawn whatever the duration).
+inline constexpr std::size_t kMaxRecordedPlotRows = 4096;
+
+/// Builds the table of runTableFromRecords one step at a time, in bounded memory: every
+/// `stride`-th step is kept, and whenever `max_rows` are held every other row is dropped and the
+/// stride doubles (deterministic: kept steps are the multiples of the final stride, plus the last
+/// step). Up to `max_rows` steps the table equals runTableFromRecords.
+class RunTableRecorder {
+ public:
+  explicit RunTableRecorder(std::string label, std::size_t max_rows = kMaxRecordedPlotRows);
+  void add(const StepRecord& record);
+  /// The table (the last step included); the recorder is empty afterwards.
+  RunTable finish();
+  std::size_t stride() const { return stride_; }
+
+ private:
+  void keep(const StepRecord& record);
+  std::string label_;
+  std::size_t max_rows_, stride_ = 1, steps_ = 0;
+  std::vector<CsvColumn> columns_;
+  std::vector<std::vector<double>> data_;
+  StepRecord last_;
+};
 
 /// Reads the settings above from an ini text (an effective config or the rawlog comment) into
 /// `table`: [robot] v_max, w_max; [metrics] steady_state_start_s; [disturbance] channel,

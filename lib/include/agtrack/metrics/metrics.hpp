@@ -24,6 +24,46 @@ class Metrics {
   std::vector<std::pair<std::string, double>> values_;
 };
 
+/// Solver statistics of addSolverMetrics, one step at a time. The percentiles keep each step's
+/// solve time and evaluation count (12 bytes a step); everything else is a running count.
+class SolverMetricsAccumulator {
+ public:
+  void add(const ControlDiagnostics& diagnostics);
+  void write(Metrics& metrics) const;
+
+ private:
+  std::vector<double> times_;
+  std::vector<int> evaluations_;
+  int rungs_[5] = {0, 0, 0, 0, 0};
+  int not_ok_ = 0, slack_steps_ = 0, guarded_ = 0;
+  double slack_sum_ = 0.0;
+};
+
+/// The metrics of trackingMetrics, one step at a time (running sums), so that a run need not be
+/// kept in memory to be measured. The same steps in the same order give the same bits.
+class TrackingMetricsAccumulator {
+ public:
+  TrackingMetricsAccumulator(double period_s, double steady_state_start_s);
+  void add(const StepRecord& record);
+  Metrics finish() const;
+
+ private:
+  struct ErrorSums {
+    double pos2 = 0, lat2 = 0, lon2 = 0, head2 = 0, pos_max = 0;
+    int n = 0;
+    void add(const StepRecord& r);
+    void write(Metrics& m, const std::string& suffix) const;
+  };
+  double period_s_, steady_state_start_s_;
+  ErrorSums all_, steady_;
+  double effort_ = 0.0, variation_ = 0.0;
+  Eigen::Vector2d sum_ss_ = Eigen::Vector2d::Zero(), sum2_ss_ = Eigen::Vector2d::Zero();
+  Twist2 last_applied_ = Twist2::Zero();
+  int saturated_ = 0;
+  long steps_ = 0;
+  SolverMetricsAccumulator solver_;
+};
+
 /// RMS and max position error, RMS lateral/longitudinal/heading error (overall and over the
 /// steady-state window t >= steady_state_start_s, suffix _ss), control effort (integral of
 /// v^2 + w^2), total input variation, saturated steps.

@@ -63,6 +63,14 @@ struct LoopOptions {
   std::function<void(double)> progress;
 };
 
+/// Receives each step's record as soon as the step is done (to stream it to disk or reduce it).
+using StepSink = std::function<void(const StepRecord&)>;
+
+/// Runs the loop for round(duration / period) steps and hands one record per step to `sink`,
+/// in step order; nothing of the run is kept, so memory does not grow with the duration.
+void runClosedLoop(const LoopOptions& options, const Reference& reference, Controller& controller,
+                   DiffDrivePlant& plant, const StepSink& sink);
+
 /// Runs the loop for round(duration / period) steps and returns one record per step.
 std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Reference& reference,
                                       Controller& controller, DiffDrivePlant& plant);

@@ -77,13 +77,17 @@ std::unique_ptr<SampledReference> buildRecordedReference(
 std::unique_ptr<Controller> buildController(const Config& config);
 
 struct RunOutcome {
-  std::vector<StepRecord> records;
+  std::vector<StepRecord> records;  ///< empty when runScenario streamed them to a sink
   Metrics metrics;
   std::vector<std::string> warnings;
 };
 
-/// Builds and runs the scenario; `progress` (may be empty) gets the fraction done.
+/// Builds and runs the scenario; `progress` (may be empty) gets the fraction done. With a `sink`,
+/// each step's record goes to it as the step finishes (solve_time_s zeroed when
+/// output.record_timing = false, as in the metrics) and RunOutcome::records stays empty, so the
+/// run's memory does not grow with its duration; without one, records holds the whole run.
 RunOutcome runScenario(const Config& config, const std::function<void(double)>& progress = {},
-                       const std::function<void(size_t)>& load_progress = {});
+                       const std::function<void(size_t)>& load_progress = {},
+                       const StepSink& sink = {});
 
 }  // namespace agtrack
