@@ -5,6 +5,7 @@
 #include <random>
 
 #include "agtrack/model/tracking_error.hpp"
+#include "agtrack/tracker.hpp"
 
 namespace agtrack {
 
@@ -57,9 +58,12 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
   const int n = static_cast<int>(std::llround(options.duration_s / options.period_s));
   std::vector<StepRecord> records;
   records.reserve(static_cast<size_t>(n));
-  ControlContext ctx;
-  ctx.period = options.period_s;
-  ctx.preview_source = &reference;
+  // The controller runs behind the library's per-period API, as on a robot.
+  TrackerSettings settings;
+  settings.period_s = options.period_s;
+  Tracker tracker(controller, settings);
+  tracker.setPreview(&reference);
+  TrackerInput input;
   const int progress_every = std::max(1, n / 100);
   const ReferenceLink link(reference, options.broadcast);
   // What the controller sees at step k; each is produced once, at the end of step k - 1, where
@@ -74,12 +78,14 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
     rec.odometry = plant.odometry();
     rec.odometry_velocity = plant.odometryVelocity();
     rec.reference = reference.at(rec.t);
-    ctx.k = k;
-    ctx.t = rec.t;
-    ctx.pose = measured;
-    ctx.reference = received;
+    input.t = rec.t;
+    input.pose = measured;
+    input.target = received;
     rec.reference_age_s = rec.t - link.messageTime(rec.t);
-    rec.command = controller.compute(ctx, rec.diagnostics);
+    // A rejected step (e.g. a non-finite command) stops the robot, as it would on hardware.
+    const TrackerOutput out = tracker.step(input);
+    rec.command = out.command;
+    rec.diagnostics = out.diagnostics;
     rec.applied = plant.saturate(rec.command);
     rec.saturated = rec.applied != rec.command;
     rec.disturbance = truth.scalar();
@@ -93,8 +99,7 @@ std::vector<StepRecord> runClosedLoop(const LoopOptions& options, const Referenc
     truth.step();
     measured = sensor.measure(plant.pose());
     received = link.received(t_next);
-    controller.observe(ctx, rec.applied, measured, received);
-    ctx.last_command = rec.applied;
+    input.applied = rec.applied;
     rec.error = referenceFrameError(rec.pose, rec.reference.pose());
     rec.position_error = positionError(rec.pose, rec.reference.pose());
     records.push_back(rec);
