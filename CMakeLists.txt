@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(agtrack VERSION 0.1.0 LANGUAGES CXX)
+project(agtrack VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -7,6 +7,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 option(AGTRACK_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(AGTRACK_BUILD_TESTS "Build unit and scenario tests" ON)
@@ -58,6 +61,23 @@ endforeach()
 
 add_subdirectory(lib)
 add_subdirectory(app)
+
+# Shipped data and docs (share/agtrack), and a Debian package of the install (cpack -G DEB).
+install(DIRECTORY config datasets doc DESTINATION ${CMAKE_INSTALL_DATADIR}/agtrack)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/agtrack)
+install(DIRECTORY examples/embed DESTINATION ${CMAKE_INSTALL_DATADIR}/agtrack/examples)
+set(CPACK_PACKAGE_NAME agtrack)
+set(CPACK_PACKAGE_CONTACT "agtrack maintainers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "MPC ground tracking of a quadrotor by a differential-drive robot (library, app, CMake package)")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the app's run-time libraries
+# The static library's consumers compile against these.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libeigen3-dev, libnlopt-cxx-dev, libmrpt-poses-dev, libmrpt-kinematics-dev, \
+libmrpt-obs-dev, libmrpt-config-dev, libmrpt-io-dev, libmrpt-serialization-dev, \
+libmrpt-system-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev")
+include(CPack)
 
 if(AGTRACK_BUILD_TESTS OR AGTRACK_BUILD_BENCHMARKS)
   enable_testing()

@@ -90,3 +90,22 @@ if(AGTRACK_BUILD_TESTS)
     endif()
   endforeach()
 endif()
+
+# The installed package as a consumer sees it (tests/install): install into a prefix under the
+# build folder, build examples/embed against it, run it.
+if(AGTRACK_BUILD_TESTS)
+  set(embed_link_flags "")
+  if(AGTRACK_SANITIZE)
+    set(embed_link_flags "-fsanitize=address,undefined")
+  endif()
+  add_test(NAME Install.EmbedExampleBuildsAndTracksAgainstTheInstalledPackage
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                   "-DLINK_FLAGS=${embed_link_flags}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_embed_test.cmake)
+  set_tests_properties(Install.EmbedExampleBuildsAndTracksAgainstTheInstalledPackage
+                       PROPERTIES TIMEOUT 120)
+endif()
