@@ -100,7 +100,13 @@ void addRecordedReference(std::vector<OptionDef>& t) {
   label.optional = true;
   t.push_back(label);
   t.push_back(number("reference", "text_rate_hz", "0",
-                     "sample rate of 'x y phi' text rows [Hz] (0 = rows carry t)", 0, 1e4));
+                     "sample rate of text rows without time ('x y phi', 'x y z yaw pitch roll') "
+                     "[Hz] (0 = rows carry t)",
+                     0, 1e4));
+  t.push_back(number("reference", "rawlog_rate_hz", "0",
+                     "SF rawlogs: odometry actions per second, timing actions without a "
+                     "timestamp (over their frame's observation time) [Hz] (0 = observation time)",
+                     0, 1e4));
   t.push_back(positive("reference", "max_gap_s", "2",
                        "largest time step allowed between entries [s]", 3600));
   t.push_back(number(

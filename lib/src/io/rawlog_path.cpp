@@ -22,8 +22,9 @@ struct Streams {
   // Observations-only: pose streams by label, in file order.
   std::map<std::string, LoadedPath> by_label;
   std::map<std::string, std::string> label_class;
-  // SF format: composed odometry.
+  // SF format: composed odometry; per sample, whether its action carried its own timestamp.
   LoadedPath odometry;
+  std::vector<bool> action_stamped;
   mrpt::poses::CPose2D odo_pose;
 };
 
@@ -51,19 +52,77 @@ void takeAction(const mrpt::obs::CActionCollection& acts, size_t entry, Streams&
   if (!mov) return;
   if (s.odometry.samples.empty()) {
     addPose(s.odometry, -1.0, 0.0, 0.0, 0.0, 0.0, entry);  // start at the origin
+    s.action_stamped.push_back(false);
   }
   s.odo_pose = s.odo_pose + mov->rawOdometryIncrementReading;
   const bool stamped = mov->timestamp != INVALID_TIMESTAMP;
   addPose(s.odometry, stamped ? mrpt::Clock::toDouble(mov->timestamp) : -1.0, s.odo_pose.x(),
           s.odo_pose.y(), 0.0, s.odo_pose.phi(), entry);
+  s.action_stamped.push_back(stamped);
 }
 
 void takeFrame(const mrpt::obs::CSensoryFrame& sf, Streams& s) {
-  // An action without a timestamp gets the time of the frame that follows it.
-  if (s.odometry.samples.empty() || s.odometry.samples.back().t >= 0 || sf.size() == 0) return;
-  const auto obs = sf.getObservationByIndex(0);
-  if (obs && obs->timestamp != INVALID_TIMESTAMP) {
-    s.odometry.samples.back().t = mrpt::Clock::toDouble(obs->timestamp);
+  // An action without a timestamp gets the time of the frame that follows it: the first
+  // observation of that frame that has one.
+  if (s.odometry.samples.empty() || s.odometry.samples.back().t >= 0) return;
+  for (size_t i = 0; i < sf.size(); ++i) {
+    const auto obs = sf.getObservationByIndex(i);
+    if (obs && obs->timestamp != INVALID_TIMESTAMP) {
+      s.odometry.samples.back().t = mrpt::Clock::toDouble(obs->timestamp);
+      return;
+    }
+  }
+}
+
+// Odometry at more than 1 kHz is no recording: frames stamped that densely were written at once
+// (MRPT's simulator stamps every observation with the moment of writing).
+void checkFrameTimes(const std::string& path, const Streams& s) {
+  const auto& p = s.odometry.samples;
+  double first = 0.0, last = 0.0;
+  size_t n = 0;
+  for (size_t i = 1; i < p.size(); ++i) {
+    if (s.action_stamped[i] || p[i].t < 0) continue;
+    if (n++ == 0) first = p[i].t;
+    last = p[i].t;
+  }
+  if (n >= 3 && (last - first) / static_cast<double>(n - 1) < 1e-3) {
+    throw DataError(path + ": the odometry actions carry no timestamp and their sensory frames' " +
+                    "observation times span " + std::to_string(last - first) + " s over " +
+                    std::to_string(n) + " actions (written at once, not recorded); set " +
+                    "reference.rawlog_rate_hz (actions per second)");
+  }
+}
+
+// Times the composed odometry: reference.rawlog_rate_hz > 0 puts every action without its own
+// timestamp at k / rate (simulated logs often stamp all observations with the moment of
+// writing); else such actions keep the time of their frame's observations. The origin sample
+// takes the first increment's time minus one typical step.
+void timeOdometry(const std::string& path, double rate_hz, Streams& s) {
+  auto& p = s.odometry;
+  if (rate_hz > 0) {
+    for (size_t i = 0; i < p.samples.size(); ++i) {
+      if (!s.action_stamped[i]) p.samples[i].t = static_cast<double>(i) / rate_hz;
+    }
+  }
+  // A log that ends with an action has no frame to time it.
+  if (p.samples.size() > 2 && p.samples.back().t < 0 && !s.action_stamped.back()) {
+    p.warnings.push_back(path + ": rawlog entry " + std::to_string(p.entries.back()) +
+                         ": the last odometry action has no timestamp and no sensory frame "
+                         "after it; dropped");
+    p.samples.pop_back();
+    p.headings.pop_back();
+    p.entries.pop_back();
+  }
+  if (p.samples.size() >= 3 && p.samples[0].t < 0 && p.samples[1].t >= 0) {
+    p.samples[0].t = p.samples[1].t - (p.samples[2].t - p.samples[1].t);
+  }
+  checkFrameTimes(path, s);
+  for (size_t i = 0; i < p.samples.size(); ++i) {
+    if (p.samples[i].t < 0) {
+      throw DataError(path + ": rawlog entry " + std::to_string(p.entries[i]) +
+                      ": odometry action without a timestamp, and no timed observation in its "
+                      "sensory frame; set reference.rawlog_rate_hz (actions per second)");
+    }
   }
 }
 
@@ -94,17 +153,8 @@ LoadedPath loadRawlogPath(const std::string& path, const PathLoadOptions& option
   readAll(path, options, s);
   LoadedPath out;
   if (!s.odometry.samples.empty() && options.label.empty()) {
+    timeOdometry(path, options.rawlog_rate_hz, s);
     out = std::move(s.odometry);
-    // The origin sample takes the first increment's time minus one typical step.
-    if (out.samples.size() >= 3 && out.samples[0].t < 0 && out.samples[1].t >= 0) {
-      out.samples[0].t = out.samples[1].t - (out.samples[2].t - out.samples[1].t);
-    }
-    for (size_t i = 0; i < out.samples.size(); ++i) {
-      if (out.samples[i].t < 0) {
-        throw DataError(path + ": rawlog entry " + std::to_string(out.entries[i]) +
-                        ": odometry action without a timestamp");
-      }
-    }
     out.format = "rawlog SF odometry (composed CActionRobotMovement2D increments)";
   } else {
     std::string label = options.label;

@@ -25,6 +25,27 @@ std::vector<double> numbersOf(const std::string& line, const std::string& where)
   return out;
 }
 
+// The row layouts of MRPT's pose text files (CPose2D, CPose3D, with or without a time column).
+struct TextLayout {
+  int columns;
+  bool timed;  // the first column is t
+  bool z;      // x y z yaw pitch roll (pitch and roll ignored: the target moves on the ground)
+  const char* name;
+};
+constexpr TextLayout kLayouts[] = {{4, true, false, "t x y phi"},
+                                   {3, false, false, "x y phi"},
+                                   {7, true, true, "t x y z yaw pitch roll"},
+                                   {6, false, true, "x y z yaw pitch roll"}};
+constexpr const char* kLayoutList =
+    "4 columns 't x y phi', 3 'x y phi', 7 't x y z yaw pitch roll' or 6 'x y z yaw pitch roll'";
+
+const TextLayout* layoutOf(int columns) {
+  for (const auto& l : kLayouts) {
+    if (l.columns == columns) return &l;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 // Magnitudes beyond these are no recording of a robot or a UAV (and would overflow the
@@ -116,26 +137,29 @@ LoadedPath parseTextPath(const std::string& text, const std::string& path,
     if (first == std::string::npos || line[first] == '#' || line[first] == '%') continue;
     const std::vector<double> v = numbersOf(line, where);
     if (columns == 0) columns = static_cast<int>(v.size());
-    if (static_cast<int>(v.size()) != columns || (columns != 3 && columns != 4)) {
-      throw DataError(where + ": expected 4 columns 't x y phi' (or 3 'x y phi'), got " +
-                      std::to_string(v.size()));
+    const TextLayout* layout = layoutOf(columns);
+    if (static_cast<int>(v.size()) != columns || !layout) {
+      throw DataError(where + ": expected " + kLayoutList + ", got " + std::to_string(v.size()) +
+                      " columns");
     }
-    if (columns == 3 && options.text_rate_hz <= 0) {
-      throw DataError(where + ": rows 'x y phi' have no time; set reference.text_rate_hz");
+    if (!layout->timed && options.text_rate_hz <= 0) {
+      throw DataError(where + ": rows '" + layout->name + "' have no time; set " +
+                      "reference.text_rate_hz");
     }
     if (out.samples.size() >= kMaxPathSamples) {
       throw DataError(where + ": more than " + std::to_string(kMaxPathSamples) +
                       " path samples (thin the recording)");
     }
     const size_t k = out.samples.size();
-    const double t = columns == 4 ? v[0] : static_cast<double>(k) / options.text_rate_hz;
-    const size_t o = columns == 4 ? 1 : 0;
-    out.samples.push_back({t, v[o], v[o + 1], 0.0});
+    const double t = layout->timed ? v[0] : static_cast<double>(k) / options.text_rate_hz;
+    const size_t o = layout->timed ? 1 : 0;
+    out.samples.push_back({t, v[o], v[o + 1], layout->z ? v[o + 2] : 0.0});
     checkMagnitudes(out.samples.back(), where);
-    out.headings.push_back(v[o + 2]);
+    out.headings.push_back(v[o + (layout->z ? 3 : 2)]);  // phi, or yaw of a CPose3D row
     out.entries.push_back(lineno);
   }
-  out.format = columns == 3 ? "text x y phi" : "text t x y phi";
+  if (const TextLayout* layout = layoutOf(columns))
+    out.format = std::string("text ") + layout->name;
   checkPathSamples(out, path, options.max_gap_s, "line");
   return out;
 }

@@ -19,6 +19,7 @@ std::unique_ptr<SampledReference> buildRecordedReference(
   PathLoadOptions o;
   o.label = c.getString("reference", "label");
   o.text_rate_hz = c.getDouble("reference", "text_rate_hz");
+  o.rawlog_rate_hz = c.getDouble("reference", "rawlog_rate_hz");
   o.max_gap_s = c.getDouble("reference", "max_gap_s");
   o.progress = load_progress;
   LoadedPath path = type == "rawlog" ? loadRawlogPath(file, o) : loadTextPath(file, o);

@@ -24,6 +24,9 @@ struct PathLoadOptions {
   std::string label;
   /// Rate of text files without a time column ("x y phi" rows) [Hz]; 0 = the file must have t.
   double text_rate_hz = 0.0;
+  /// SF rawlogs: actions per second, timing every odometry action without its own timestamp
+  /// (over its frame's observations); 0 = the frame's observation time, an error where none.
+  double rawlog_rate_hz = 0.0;
   /// Largest allowed time step between consecutive entries [s]; larger is an error.
   double max_gap_s = 2.0;
   /// Called with the number of entries read so far, every few thousand entries; may be empty.
@@ -38,7 +41,9 @@ struct LoadedPath {
   std::vector<size_t> entries;         ///< file line / rawlog entry index of each sample
 };
 
-/// Text: rows "t x y phi" (MRPT ground-truth format) or "x y phi" with text_rate_hz; blank
+/// Text: rows "t x y phi" (MRPT ground-truth format), "t x y z yaw pitch roll", or without
+/// the time column ("x y phi", "x y z yaw pitch roll": MRPT's CPose2D / CPose3D text) with
+/// text_rate_hz (row k at t = k / rate); pitch and roll are ignored; blank
 /// lines and lines starting with '#' or '%' are skipped. The file must be a regular file of at
 /// most 64 MiB. Throws DataError naming the file and line for non-numeric, NaN, wrong column
 /// count, out-of-range values (|x|, |y| <= 1e7 m, |t| <= 1e10 s), backwards time or gaps.
