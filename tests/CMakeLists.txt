@@ -94,9 +94,13 @@ endif()
 # The installed package as a consumer sees it (tests/install): install into a prefix under the
 # build folder, build examples/embed against it, run it.
 if(AGTRACK_BUILD_TESTS)
+  # The consumer links the instrumentation runtimes the installed library was built with.
   set(embed_link_flags "")
   if(AGTRACK_SANITIZE)
-    set(embed_link_flags "-fsanitize=address,undefined")
+    string(APPEND embed_link_flags " -fsanitize=address,undefined")
+  endif()
+  if(AGTRACK_FUZZ)
+    string(APPEND embed_link_flags " -fsanitize=fuzzer-no-link")
   endif()
   add_test(NAME Install.EmbedExampleBuildsAndTracksAgainstTheInstalledPackage
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
