@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <thread>
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/model/unicycle.hpp"
@@ -48,8 +50,10 @@ double trackCircle(Tracker& tracker, int steps, Twist2* first_command = nullptr)
 TEST(Tracker, TracksACircleFromTheDefaultConfig) {
   Tracker tracker(shortDefault(10));
   EXPECT_DOUBLE_EQ(tracker.period(), 0.02);
-  // Starts 0.41 m off the circle; after 10 s the MPC has closed the gap to millimetres.
-  EXPECT_LT(trackCircle(tracker, 500), 0.02);
+  const double error = trackCircle(tracker, 250);
+  std::printf("position error after 5 s: %.3g m\n", error);
+  // Starts 0.41 m off the circle; after 5 s the MPC has closed the gap (measured 4.3 mm).
+  EXPECT_LT(error, 0.02);
 }
 
 TEST(Tracker, ResetRepeatsTheSameCommandsBitForBit) {
@@ -88,6 +92,19 @@ TEST(Tracker, ReproducesTheSimulatedRunsCommands) {
     ASSERT_EQ(out.command, r.command) << "step " << k;
     in.applied = r.applied;
   }
+}
+
+TEST(Tracker, DistinctInstancesRunConcurrentlyWithTheSameResults) {
+  Tracker sequential(shortDefault(2));
+  const double expected = trackCircle(sequential, 50);
+  double a = 0.0, b = 0.0;
+  Tracker ta(shortDefault(2)), tb(shortDefault(2));
+  std::thread first([&] { a = trackCircle(ta, 50); });
+  std::thread second([&] { b = trackCircle(tb, 50); });
+  first.join();
+  second.join();
+  EXPECT_EQ(a, expected);
+  EXPECT_EQ(b, expected);
 }
 
 class TrackerBadInput : public ::testing::Test {
