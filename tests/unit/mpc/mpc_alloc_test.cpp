@@ -10,9 +10,11 @@
 #include <new>
 #include <vector>
 
+#include "agtrack/io/config.hpp"
 #include "agtrack/model/unicycle.hpp"
 #include "agtrack/mpc/mpc.hpp"
 #include "agtrack/reference/reference.hpp"
+#include "agtrack/tracker.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -81,6 +83,30 @@ TEST(ModelPredictiveControllerAllocation, StepDoesNotAllocateAfterWarmUpLbfgsFin
   o.algorithm = MpcAlgorithm::kLbfgs;
   o.gradient = MpcGradient::kFiniteDifference;
   EXPECT_EQ(allocationsDuringSteps(o), 0);
+}
+
+// The whole controller behind the library API (default config: MPC with the planned
+// feed-forward of the Kalman-gain observer), as a robot's program calls it.
+TEST(TrackerAllocation, StepDoesNotAllocateAfterWarmUpWithTheDefaultController) {
+  const long before_construction = g_allocations.load();
+  Tracker tracker(Config::embeddedDefault());
+  EXPECT_GT(g_allocations.load(), before_construction);  // the counter counts
+  const CircleReference circle(Pose2(0.0, 0.0, 0.0), 0.08, 0.1);
+  Pose2 pose(0.4, 0.1, 0.0);
+  TrackerInput in;
+  long during = 0;
+  for (int k = 0; k < 50; ++k) {
+    in.t = k * tracker.period();
+    in.pose = pose;
+    in.target = circle.at(in.t);
+    const long before = g_allocations.load();
+    const TrackerOutput out = tracker.step(in);
+    if (k >= 2) during += g_allocations.load() - before;
+    ASSERT_EQ(out.status, TrackerStatus::kOk);
+    in.applied = out.command;
+    pose = unicycleStep(pose, out.command, tracker.period(), Integration::kExactArc);
+  }
+  EXPECT_EQ(during, 0);
 }
 
 }  // namespace
