@@ -36,6 +36,14 @@ inline bool accepted(TrackerStatus s) {
   return s == TrackerStatus::kOk || s == TrackerStatus::kFallback;
 }
 
+/// The target sample of a received UAV state: its ground projection (eq. 2) from the world-frame
+/// position, velocity and acceleration: theta = atan2(y', x'), v = |(x', y')|,
+/// w = (x' y'' - y' x'') / v^2, z = altitude. Below `stop_speed_mps` the heading is undefined:
+/// `heading_if_stopped` (e.g. the previous target's) is used, with w = 0.
+ReferenceSample groundTrack(double t, const Eigen::Vector3d& position,
+                            const Eigen::Vector3d& velocity, const Eigen::Vector3d& acceleration,
+                            double heading_if_stopped = 0.0, double stop_speed_mps = 0.02);
+
 /// What the robot knows at the start of a control period.
 struct TrackerInput {
   double t = 0.0;              ///< time of this step [s]; strictly increasing across calls

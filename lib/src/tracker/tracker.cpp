@@ -29,6 +29,25 @@ const char* toString(TrackerStatus s) {
   return "unknown";
 }
 
+ReferenceSample groundTrack(double t, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                            const Eigen::Vector3d& a, double heading_if_stopped,
+                            double stop_speed_mps) {
+  ReferenceSample s;
+  s.t = t;
+  s.x = p(0);
+  s.y = p(1);
+  s.z = p(2);
+  s.v = std::hypot(v(0), v(1));
+  if (s.v < stop_speed_mps || !(s.v > 0.0)) {
+    s.theta = heading_if_stopped;
+    s.w = 0.0;
+  } else {
+    s.theta = std::atan2(v(1), v(0));
+    s.w = (v(0) * a(1) - v(1) * a(0)) / (s.v * s.v);
+  }
+  return s;
+}
+
 struct Tracker::Impl {
   std::optional<Config> config;       // set when the tracker owns its controller
   std::unique_ptr<Controller> owned;  // built from `config`

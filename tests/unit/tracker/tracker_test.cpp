@@ -107,6 +107,30 @@ TEST(Tracker, DistinctInstancesRunConcurrentlyWithTheSameResults) {
   EXPECT_EQ(b, expected);
 }
 
+TEST(GroundTrack, CircularFlightProjectsOntoTheCircleReference) {
+  const double r = 0.8, w = 0.1, h = 1.5;
+  const CircleReference circle(Pose2(0, 0, 0), r * w, w);
+  for (const double t : {0.0, 3.0, 17.0, 40.0}) {
+    const double c = std::cos(w * t), s = std::sin(w * t);
+    const ReferenceSample g = groundTrack(t, {r * s, r * (1 - c), h}, {r * w * c, r * w * s, 0.0},
+                                          {-r * w * w * s, r * w * w * c, 0.0});
+    const ReferenceSample e = circle.at(t);
+    EXPECT_NEAR(g.x, e.x, 1e-12);
+    EXPECT_NEAR(g.y, e.y, 1e-12);
+    EXPECT_NEAR(wrapAngle(g.theta - e.theta), 0.0, 1e-12) << t;
+    EXPECT_NEAR(g.v, e.v, 1e-12);
+    EXPECT_NEAR(g.w, e.w, 1e-12);
+    EXPECT_DOUBLE_EQ(g.z, h);
+  }
+}
+
+TEST(GroundTrack, HoveringKeepsTheGivenHeadingWithoutTurning) {
+  const ReferenceSample g = groundTrack(2.0, {1, 2, 3}, {0.001, 0.0, 0.5}, {0, 1, 0}, 0.7);
+  EXPECT_DOUBLE_EQ(g.theta, 0.7);
+  EXPECT_DOUBLE_EQ(g.w, 0.0);
+  EXPECT_NEAR(g.v, 0.001, 1e-15);
+}
+
 class TrackerBadInput : public ::testing::Test {
  protected:
   // Two good steps, so that the rejected one follows a state worth protecting.
