@@ -20,13 +20,14 @@ class Config;
 /// What became of one step. Every rejected input gives the stop command (0, 0) and leaves the
 /// controller's state as it was (the observer skips the period).
 enum class TrackerStatus : int {
-  kOk = 0,              ///< command computed; the solver converged or was not needed
-  kFallback = 1,        ///< command computed by an MPC fallback rung (diagnostics say which)
-  kInvalidTime = 2,     ///< time not finite or not after the previous call's time: stop
-  kInvalidPose = 3,     ///< measured pose not finite: stop
-  kInvalidTarget = 4,   ///< target sample not finite: stop
-  kStaleTarget = 5,     ///< target time stamp older than the last accepted target's: stop
-  kInvalidCommand = 6,  ///< the controller produced a non-finite command: stop
+  kOk = 0,             ///< command computed; the solver converged or was not needed
+  kFallback = 1,       ///< command computed by an MPC fallback rung (diagnostics say which)
+  kInvalidTime = 2,    ///< time not finite or not after the last finite time given: stop
+  kInvalidPose = 3,    ///< measured pose not finite: stop
+  kInvalidTarget = 4,  ///< target sample not finite: stop
+  kStaleTarget = 5,    ///< target time stamp older than the last accepted target's: stop
+  /// TrackerInput::applied not finite, or the controller produced a non-finite command: stop
+  kInvalidCommand = 6,
 };
 
 /// Short stable name ("ok", "fallback", "invalid_time", ...) for logs.
