@@ -12,4 +12,4 @@ target_compile_definitions(agtrack_app PRIVATE AGTRACK_VERSION="${PROJECT_VERSIO
 target_link_libraries(agtrack_app PRIVATE agtrack_warnings)
 add_dependencies(agtrack_app agtrack_engine)  # the launcher is useless without it
 # Both go into bin/: the agtrack that cluster jobs call finds agtrack-engine beside it.
-install(TARGETS agtrack_app agtrack_engine RUNTIME DESTINATION bin)
+install(TARGETS agtrack_app agtrack_engine RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
