@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "agtrack/model/unicycle.hpp"
+#include "dare.hpp"
 #include "test_util.hpp"
 
 namespace agtrack {
@@ -176,6 +177,35 @@ TEST(HarmonicObserver, KalmanGainKeepsVaryingWhenHRotates) {
   EXPECT_GT(polar_change, 1e-4);
   std::cout << "relative gain change per step: unicycle " << unicycle_change << ", polar "
             << polar_change << "\n";
+}
+
+TEST(HarmonicObserver, SteadyKalmanGainIsTheRiccatiSolutionsGain) {
+  // For constant H the recursion's P(k) converges to the stabilising DARE solution X of
+  // (Z, C = H M, Q = q^2 I, R = r^2 I), and L(k) to Z X C' (C X C' + R)^-1; X is solved here by
+  // doubling, not by the observer's recursion.
+  const Exosystem exo = threeHarmonics();
+  ObserverOptions o;
+  o.process_std = 2e-3;
+  o.measurement_std = 5e-4;
+  HarmonicObserver obs(exo, 3, o);
+  const Eigen::Vector3d H(kT, -0.3 * kT, kT);
+  for (int k = 0; k < 3000; ++k) obs.update(Eigen::Vector3d::Zero(), H);
+  const int n = exo.size();
+  const Eigen::MatrixXd C = H * exo.M();
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(n, n) * o.process_std * o.process_std;
+  const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(3, 3) * o.measurement_std * o.measurement_std;
+  const Eigen::MatrixXd X = test::solveFilterDare(exo.Z(), C, Q, R);
+  ASSERT_LT(test::filterDareResidual(X, exo.Z(), C, Q, R), 1e-10);
+  const Eigen::MatrixXd S = C * X * C.transpose() + R;
+  const Eigen::MatrixXd L_dare = exo.Z() * X * C.transpose() * S.inverse();
+  const double p_error = (obs.covariance() - X).norm() / X.norm();
+  const double l_error = (obs.gain() - L_dare).norm() / L_dare.norm();
+  std::cout << "observer vs DARE: covariance " << p_error << ", gain " << l_error
+            << " (relative)\n";
+  EXPECT_LT(p_error, 3e-14);  // measured 5.4e-15
+  EXPECT_LT(l_error, 2e-14);  // measured 3.8e-15
+  // Its error dynamics Z - L C are those of the DARE gain: strictly stable.
+  EXPECT_LT(spectralRadiusOf(exo.Z() - L_dare * C), 1.0 - 1e-3);
 }
 
 // eig(Z - L H M) must sit at radius r with the angles of eig(Z) (the poles move radially).
