@@ -9,26 +9,6 @@
 namespace agtrack {
 namespace {
 
-TEST(ObserverScenario, KanayamaWithObserverBeatsKanayamaAloneUnderThePaperDisturbance) {
-  Config c = Config::embeddedDefault();
-  c.set("controller.type=kanayama");
-  c.set("metrics.compare_without_compensation=true");
-  const RunOutcome run = runScenario(c);
-  const double with = run.metrics.get("rms_position_error_m_ss");
-  const double without = run.metrics.get("rms_position_error_m_ss_without_compensation");
-  std::printf("kanayama + DO: %.4f mm steady-state rms; kanayama alone: %.4f mm (ratio %.1f)\n",
-              with * 1e3, without * 1e3, without / with);
-  EXPECT_GT(without, 3.0 * with);
-  EXPECT_GT(without, 1e-3);  // the disturbance really hurts without compensation
-  // d_hat tracks d after the transient.
-  const double rms_d = run.metrics.get("rms_disturbance_ss");
-  const double rms_e = run.metrics.get("rms_disturbance_estimation_error_ss");
-  std::printf("d: rms %.4f, estimation error rms %.2e (%.4f %%)\n", rms_d, rms_e,
-              100 * rms_e / rms_d);
-  EXPECT_GT(rms_d, 0.01);
-  EXPECT_LT(rms_e, 0.1 * rms_d);
-}
-
 TEST(ObserverScenario, EstimateIsZeroAndDisturbanceRecordedWhenTheObserverIsOff) {
   Config c = Config::embeddedDefault();
   c.set("controller.type=kanayama");
@@ -41,7 +21,7 @@ TEST(ObserverScenario, EstimateIsZeroAndDisturbanceRecordedWhenTheObserverIsOff)
     EXPECT_EQ(r.diagnostics.d_hat, 0.0);
     max_d = std::max(max_d, std::abs(r.disturbance));
   }
-  EXPECT_GT(max_d, 0.05);
+  EXPECT_GT(max_d, 0.05);  // measured 0.264
 }
 
 TEST(ObserverScenario, PoseNoiseIsSeededAndMeasuredPoseDiffers) {

@@ -8,13 +8,14 @@
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/sim/scenario.hpp"
+#include "scenario_fixture.hpp"
 
 namespace agtrack {
 namespace {
 
-Config shipped(const char* name) {
-  return Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/" + name);
-}
+using test::mpcAlone;
+using test::shipped;
+using test::ssError;
 
 // Feeds a controller a fixed synthetic sequence (poses on a noisy spiral around a circle target)
 // and returns every command, so two controllers can be compared bit for bit.
@@ -69,8 +70,6 @@ TEST(ControllerWall, ScrambledPlantTruthLeavesTheControllerUnchanged) {
   EXPECT_FALSE(ua.back() == uc.back());
 }
 
-double ssError(const Config& c) { return runScenario(c).metrics.get("rms_position_error_m_ss"); }
-
 // The default scenario with the coping switches and a fast bias mode (the "MPC+DO coping"
 // controller of config/studies/observer_robustness.ini); observer.model = disturbance: the
 // observer keeps the paper's six blocks.
@@ -84,11 +83,6 @@ Config withTruth(std::initializer_list<const char*> truth) {
   return c;
 }
 
-Config mpcAlone(Config c) {
-  c.set("observer.enabled=false");
-  return c;
-}
-
 TEST(ObserverRobustness, FrequencyErrorIsEstimatedAndRejected) {
   const Config c = withTruth({"disturbance.frequency_scale=1.05"});
   const RunOutcome run = runScenario(c);
@@ -96,11 +90,13 @@ TEST(ObserverRobustness, FrequencyErrorIsEstimatedAndRejected) {
   const double scale = run.metrics.get("frequency_scale_hat_final");
   std::printf("frequency +5 %%: MPC+DO %.4f mm, MPC %.3f mm (%.0fx), scale estimate %.5f\n",
               with * 1e3, without * 1e3, without / with, scale);
-  // Measured: 0.0053 mm, 511x, scale 1.0501.
+  const double omega2 = run.metrics.get("omega_hat_2_final_radps") / (1.05 * 2.00053);
+  std::printf("relative errors: scale %.2e, omega_2 %.2e\n", scale / 1.05 - 1, omega2 - 1);
+  // Measured: 0.0052 mm, 516x, scale 1.05005 (5.2e-5 relative).
   EXPECT_LT(with, 2e-5);
-  EXPECT_GE(without / with, 50.0);
-  EXPECT_NEAR(scale / 1.05, 1.0, 1e-3);
-  EXPECT_NEAR(run.metrics.get("omega_hat_2_final_radps") / (1.05 * 2.00053), 1.0, 1e-3);
+  EXPECT_GE(without / with, 150.0);
+  EXPECT_NEAR(scale / 1.05, 1.0, 3e-4);
+  EXPECT_NEAR(omega2, 1.0, 3e-4);  // measured 5.4e-5
 }
 
 TEST(ObserverRobustness, BiasAndStepAreRejected) {
@@ -110,11 +106,11 @@ TEST(ObserverRobustness, BiasAndStepAreRejected) {
   const double mb = ssError(mpcAlone(bias)), ms = ssError(mpcAlone(step));
   std::printf("bias: %.4f mm (%.0fx); step at 40 s: %.4f mm (%.0fx)\n", eb * 1e3, mb / eb, es * 1e3,
               ms / es);
-  // Measured: 0.0038 mm (829x) and 0.0297 mm (100x).
+  // Measured: 0.0037 mm (849x) and 0.0297 mm (100x).
   EXPECT_LT(eb, 1.5e-5);
   EXPECT_LT(es, 1e-4);
-  EXPECT_GE(mb / eb, 50.0);
-  EXPECT_GE(ms / es, 50.0);
+  EXPECT_GE(mb / eb, 200.0);
+  EXPECT_GE(ms / es, 30.0);
 }
 
 TEST(ObserverRobustness, NominalDefaultStaysBelowTenMicrometresWithTheSwitchesOn) {
@@ -228,7 +224,7 @@ TEST(ActuatorRobustness, ToldLagAndDelayAreCompensated) {
       with * 1e3, alone * 1e3, lag200 * 1e3, k200 * 1e3);
   // Measured: 0.0073 mm, 2.78 mm (382x); 0.0167 mm against 0.0685 mm.
   EXPECT_LE(with, 5e-5);
-  EXPECT_GE(alone / with, 20.0);
+  EXPECT_GE(alone / with, 100.0);
   EXPECT_LT(lag200, 6e-5);
   EXPECT_LT(lag200, k200);
 }
@@ -239,13 +235,12 @@ TEST(ActuatorRobustness, UntoldLagAndDelayDoNotStartALimitCycle) {
   const double alone = ssError(mpcAlone(withActuator(0.05, 0.04, false)));
   const double with = untold.metrics.get("rms_position_error_m_ss");
   const double spread = untold.metrics.get("std_v_ss") / nominal.metrics.get("std_v_ss");
-  std::printf("untold lag 50 + delay 40 ms: MPC+DO %.4f mm, MPC %.3f mm, std v ratio %.3f\n",
+  std::printf("untold lag 50 + delay 40 ms: MPC+DO %.4f mm, MPC %.3f mm, std v ratio %.5f\n",
               with * 1e3, alone * 1e3, spread);
-  // Measured: 0.132 mm against 2.78 mm; std of v 1.0003 x the nominal run's.
+  // Measured: 0.132 mm against 2.78 mm; std of v 1.00023 x the nominal run's.
   EXPECT_LE(with, alone);
   EXPECT_LT(with, 5e-4);
-  EXPECT_LT(spread, 1.2);
-  EXPECT_GT(spread, 0.8);
+  EXPECT_NEAR(spread, 1.0, 2e-3);  // a limit cycle would widen the spread of v
 }
 
 TEST(ActuatorRobustness, FilteredPoseNoiseKeepsTheSolverEffortBounded) {

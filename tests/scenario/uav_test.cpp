@@ -2,25 +2,28 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/model/unicycle.hpp"
 #include "agtrack/sim/scenario.hpp"
+#include "scenario_fixture.hpp"
 
 namespace agtrack {
 namespace {
 
-Config shipped(const char* name) {
-  return Config::fromFile(std::string(AGTRACK_SOURCE_DIR) + "/config/" + name);
-}
+using test::shipped;
 
 TEST(UavScenario, ShippedQuadrotorConfigsTrackTheProjection) {
-  for (const char* name : {"quadrotor_circle.ini", "quadrotor_waypoints.ini"}) {
+  // Bounds 3-4x the measured steady-state rms: 0.374 mm and 1.794 mm.
+  const std::pair<const char*, double> cases[] = {{"quadrotor_circle.ini", 1.5e-3},
+                                                  {"quadrotor_waypoints.ini", 6e-3}};
+  for (const auto& [name, bound] : cases) {
     const RunOutcome run = runScenario(shipped(name));
     const double ss = run.metrics.get("rms_position_error_m_ss");
     std::printf("%s: steady-state rms position error %.3f mm, fallbacks %g\n", name, ss * 1e3,
                 run.metrics.get("fallback_steps"));
-    EXPECT_LT(ss, 0.01) << name;
+    EXPECT_LT(ss, bound) << name;
     EXPECT_EQ(run.metrics.get("fallback_steps"), 0) << name;
     EXPECT_GT(run.records.back().reference.z, 1.0) << name << ": the UAV flies";
   }
@@ -51,7 +54,7 @@ TEST(UavScenario, ConvertedReferenceSatisfiesEquation2) {
   const ReferenceSample end = ref->at(20.0);
   const double drift = std::hypot(x(0) - end.x, x(1) - end.y);
   std::printf("eq. 2 re-integration over 10 s of flight: %.2f mm\n", drift * 1e3);
-  EXPECT_LT(drift, 0.01);
+  EXPECT_LT(drift, 2e-3);  // measured 0.43 mm
 }
 
 TEST(UavScenario, FastFlightIsReportedInfeasibleAndRetimingFixesIt) {

@@ -72,9 +72,12 @@ TEST(MpcClosedLoop, UnicycleConvergesWithConstantTwistPreviewAndLiteralFormulati
   MpcOptions o;
   o.formulation = MpcFormulation::kLiteral;
   // On a circle the constant-twist preview is exact, so the result must match the full preview.
-  const LoopStats s = runCircle(o, Integration::kEuler, false);
-  EXPECT_EQ(s.solved, kSteps);
-  EXPECT_LT(s.final_position_error, 1e-3);
+  // Both reach their steady error (0.236 mm, the Euler heading lead) by 6 s from this start, and
+  // the literal formulation costs ~10x the reduced one per step: 6 s are run.
+  const int steps = 300;
+  const LoopStats s = runCircle(o, Integration::kEuler, false, Pose2(0.1, -0.1, 0.3), steps);
+  EXPECT_EQ(s.solved, steps);
+  EXPECT_LT(s.final_position_error, 1e-3);  // measured 0.236 mm
 }
 
 TEST(MpcClosedLoop, UnicycleWithExactArcModelHasNoHeadingBias) {
