@@ -58,6 +58,10 @@ endif()
 foreach(mod poses kinematics obs config io serialization system)
   find_package(mrpt-${mod} 2.5 REQUIRED)
 endforeach()
+# ZeroMQ (libzmq3-dev) for agtrack live / agtrack plant; linked by absolute path, so the
+# installed package's consumers need no find module for it.
+find_path(ZMQ_INCLUDE_DIR zmq.h REQUIRED)
+find_library(ZMQ_LIBRARY zmq REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(app)

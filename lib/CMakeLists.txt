@@ -28,8 +28,8 @@ target_link_libraries(agtrack
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE $<BUILD_INTERFACE:agtrack_warnings> NLopt::nlopt ${OpenCV_LIBS}
           mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
-          mrpt::system)
-target_include_directories(agtrack SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+          mrpt::system ${ZMQ_LIBRARY})
+target_include_directories(agtrack SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${ZMQ_INCLUDE_DIR})
 
 add_library(agtrack_allocation_hooks OBJECT ${AGTRACK_HOOK_SOURCES})
 target_include_directories(agtrack_allocation_hooks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

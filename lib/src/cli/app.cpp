@@ -16,6 +16,7 @@
 #include "cli_args.hpp"
 #include "experiments.hpp"
 #include "io/error_text.hpp"
+#include "live_commands.hpp"
 
 namespace agtrack {
 
@@ -106,6 +107,8 @@ int runApp(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (cmd == "montecarlo") return cli::monteCarloCommand(args, out, err);
     if (cmd == "robustness") return cli::robustnessCommand(args, out, err);
     if (cmd == "merge") return cli::mergeCommand(args, out);
+    if (cmd == "live") return cli::liveCommand(args, out, err);
+    if (cmd == "plant") return cli::plantCommand(args, out, err);
     if (cmd == "options") {
       out << optionsReferenceMarkdown();
       return kExitOk;

@@ -56,6 +56,18 @@ Usage:
       same bytes with output.record_timing=false). Names every missing, incomplete,
       damaged or foreign shard and the ones to rerun, and exits with 2, when not all
       N shards of one experiment are complete.
+  agtrack live [CONFIG] [--set section.key=value]... [--out DIR]
+      Run the controller in real time over ZeroMQ: subscribes to the AMR pose and the
+      UAV state ([live] pose_endpoint, target_endpoint; MRPT observations), publishes
+      CVehicleVelCmd_DiffDriven commands (command_endpoint) every simulation.period_s.
+      Sends the stop command when no fresh input came for live.timeout_s, exits after
+      live.give_up_s or on SIGINT/SIGTERM. Writes run.csv, metrics.json (deadline
+      misses, latency percentiles, dropped messages), config.ini to DIR (default:
+      results/live_<CONFIG name>). Endpoints: --set live.pose_endpoint=tcp://... (doc/live.md).
+  agtrack plant [CONFIG] [--set section.key=value]... [--out DIR]
+      The simulated robot and target as live's peer: publishes pose and target each
+      period in wall-clock time for simulation.duration_s and applies the commands
+      received; writes the outputs of 'run' (default DIR: results/plant_<CONFIG name>).
   agtrack options
       Print the reference of every configuration option (Markdown).
   agtrack columns

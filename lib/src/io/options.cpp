@@ -34,6 +34,7 @@ const std::vector<std::pair<std::string, std::string>>& sections() {
       {"estimator", "Pose filter between the measured pose and the controller (its beliefs)"},
       {"metrics", "Tracking metrics written to metrics.json"},
       {"output", "What a run writes besides run.csv, metrics.json and config.ini"},
+      {"live", "agtrack live / agtrack plant: ZeroMQ endpoints and topics, link safety"},
   };
   return kSections;
 }

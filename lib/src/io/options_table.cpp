@@ -540,6 +540,29 @@ void addOutputs(std::vector<OptionDef>& t) {
                       "identical runs)"));
 }
 
+// Live mode (agtrack live / agtrack plant): ZeroMQ endpoints, topics and the link's safety.
+void addLive(std::vector<OptionDef>& t) {
+  auto endpoint = [&](const char* k, const char* def, const char* help) {
+    t.push_back(base("live", k, OptionKind::kString, def, help));
+  };
+  endpoint("pose_endpoint", "tcp://127.0.0.1:5601",
+           "ZeroMQ endpoint of the AMR pose stream (the plant binds a PUB, live connects a SUB)");
+  endpoint("target_endpoint", "tcp://127.0.0.1:5602",
+           "ZeroMQ endpoint of the UAV state stream (the plant binds a PUB, live connects a SUB)");
+  endpoint("command_endpoint", "tcp://127.0.0.1:5603",
+           "ZeroMQ endpoint of the velocity commands (live binds a PUB, the plant connects a SUB)");
+  endpoint("pose_topic", "AMR_POSE", "topic frame of the pose messages (1-64 printable chars)");
+  endpoint("target_topic", "UAV_POSE",
+           "topic frame of the UAV state messages; also their required sensorLabel");
+  endpoint("command_topic", "CMD_VEL", "topic frame of the command messages");
+  t.push_back(positive("live", "timeout_s", "0.25",
+                       "no fresh pose or target for this long: send the stop command [s]", 60));
+  t.push_back(positive("live", "give_up_s", "5",
+                       "no fresh pose or target for this long: exit [s] (>= timeout_s)", 3600));
+  t.push_back(positive("live", "max_message_bytes", "65536",
+                       "larger messages are dropped as malformed [bytes]", 16777216));
+}
+
 }  // namespace
 
 std::vector<OptionDef> buildOptionTable() {
@@ -557,6 +580,7 @@ std::vector<OptionDef> buildOptionTable() {
   addObserver(t);
   addEstimator(t);
   addOutputs(t);
+  addLive(t);
   return t;
 }
 

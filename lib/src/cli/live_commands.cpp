@@ -1,0 +1,63 @@
+#include "live_commands.hpp"
+
+#include <atomic>
+#include <csignal>
+
+#include "cli_args.hpp"
+#include "live/live.hpp"
+
+namespace agtrack::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void onStopSignal(int) { g_stop = true; }
+
+// SIGINT and SIGTERM end the run at the next period, so the outputs are complete.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop = false;
+    old_int_ = std::signal(SIGINT, onStopSignal);
+    old_term_ = std::signal(SIGTERM, onStopSignal);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  void (*old_int_)(int);
+  void (*old_term_)(int);
+};
+
+template <typename Run>
+int liveProcess(const std::vector<std::string>& args, const std::string& name, Run run,
+                std::ostream& out, std::ostream& err) {
+  const CommandArgs a = parseCommandArgs(args, name);
+  const Config config = loadConfig(a, name);
+  const std::string out_dir =
+      a.out_dir.empty()
+          ? defaultOutDir(a.positional.empty() ? "" : a.positional.front(), name + "_")
+          : a.out_dir;
+  const StopSignals signals;
+  const int rc = run(config, out_dir, g_stop, err);
+  out << "agtrack: " << name << (g_stop ? " stopped by a signal" : " finished")
+      << "; results written to " << out_dir << "\n";
+  return rc;
+}
+
+}  // namespace
+
+int liveCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  return liveProcess(args, "live", live::runController, out, err);
+}
+
+int plantCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  return liveProcess(args, "plant", live::runPlant, out, err);
+}
+
+}  // namespace agtrack::cli
