@@ -91,6 +91,22 @@ if(AGTRACK_BUILD_TESTS)
   endforeach()
 endif()
 
+# Live mode on loopback (tests/live): agtrack plant + agtrack live as processes, the plant killed
+# mid-run, and 1000 malformed messages from live_fuzz_sender.
+if(AGTRACK_BUILD_TESTS)
+  add_executable(live_fuzz_sender live/live_fuzz_sender.cpp)
+  target_link_libraries(live_fuzz_sender PRIVATE agtrack_warnings mrpt::obs mrpt::kinematics
+                                                 mrpt::serialization mrpt::io ${ZMQ_LIBRARY})
+  target_include_directories(live_fuzz_sender SYSTEM PRIVATE ${ZMQ_INCLUDE_DIR})
+  foreach(case loopback kill signal fuzz)
+    add_test(NAME Live.${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live/live_test.sh
+                     $<TARGET_FILE:agtrack_app> $<TARGET_FILE:live_fuzz_sender> ${case})
+    set_tests_properties(Live.${case} PROPERTIES TIMEOUT 40)
+  endforeach()
+  set_tests_properties(Live.loopback PROPERTIES RUN_SERIAL TRUE)  # wall-clock deadlines
+endif()
+
 # The installed package as a consumer sees it (tests/install): install into a prefix under the
 # build folder, build examples/embed against it, run it.
 if(AGTRACK_BUILD_TESTS)

@@ -108,7 +108,16 @@ int runPlant(const Config& config, const std::string& out_dir, const std::atomic
   } catch (const PlantStopped&) {
     err << "agtrack: plant: stopped after " << steps << " periods\n";
   }
-  Metrics m = tracking.finish();
+  // Stopped before the steady-state window began: its metrics are undefined and left out.
+  Metrics m;
+  const Metrics all = tracking.finish();
+  for (const auto& [name, value] : all.values()) {
+    if (std::isfinite(value)) m.add(name, value);
+  }
+  if (steps * s.loop.period_s <= s.steady_state_start_s) {
+    err << "agtrack: plant: stopped before metrics.steady_state_start_s = "
+        << s.steady_state_start_s << " s: no steady-state metrics\n";
+  }
   m.add("commands_received", static_cast<double>(remote.commands()));
   m.add("dropped_malformed", static_cast<double>(remote.dropped()));
   outputs.finish(m);
