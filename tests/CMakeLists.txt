@@ -4,7 +4,7 @@ include(GoogleTest)
 
 set(AGTRACK_TEST_LIBS agtrack agtrack_warnings GTest::gtest
     mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
-    mrpt::system NLopt::nlopt ${OpenCV_LIBS} ZLIB::ZLIB)
+    mrpt::system NLopt::nlopt ${OpenCV_LIBS} ZLIB::ZLIB ${ZMQ_LIBRARY})
 
 function(agtrack_test_target name glob)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${glob})
@@ -14,7 +14,7 @@ function(agtrack_test_target name glob)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${AGTRACK_TEST_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src ${CMAKE_CURRENT_SOURCE_DIR})
-  target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${ZMQ_INCLUDE_DIR})
   target_compile_definitions(${name} PRIVATE
     AGTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AGTRACK_APP_PATH="$<TARGET_FILE:agtrack_app>")

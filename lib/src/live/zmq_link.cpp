@@ -55,9 +55,11 @@ bool ZmqSocket::send(const mrpt::serialization::CSerializable& obj) {
 
 namespace {
 
-// Reads the remaining frames of a message into `payload` (at most `max_bytes`); false when it
-// was too large (the frames are still consumed).
-bool readFrames(void* sock, std::string& first, std::string& payload, std::size_t max_bytes) {
+enum class Frames { kNone, kComplete, kBad };
+
+// Reads one message (if any) into its topic and payload (at most `max_bytes`; the frames of a
+// larger one are consumed). kBad: too large, or no payload frame.
+Frames readFrames(void* sock, std::string& first, std::string& payload, std::size_t max_bytes) {
   bool ok = true;
   int part = 0;
   int more = 1;
@@ -66,8 +68,7 @@ bool readFrames(void* sock, std::string& first, std::string& payload, std::size_
     zmq_msg_init(&msg);
     if (zmq_msg_recv(&msg, sock, part == 0 ? ZMQ_DONTWAIT : 0) < 0) {
       zmq_msg_close(&msg);
-      if (part == 0) throw std::range_error("none");
-      return false;
+      return part == 0 ? Frames::kNone : Frames::kBad;
     }
     const auto* data = static_cast<const char*>(zmq_msg_data(&msg));
     const std::size_t n = zmq_msg_size(&msg);
@@ -82,7 +83,7 @@ bool readFrames(void* sock, std::string& first, std::string& payload, std::size_
     zmq_msg_close(&msg);
     ++part;
   }
-  return ok && part > 1;
+  return ok && part > 1 ? Frames::kComplete : Frames::kBad;
 }
 
 }  // namespace
@@ -90,13 +91,9 @@ bool readFrames(void* sock, std::string& first, std::string& payload, std::size_
 ZmqSocket::Received ZmqSocket::receive(mrpt::serialization::CSerializable::Ptr& obj,
                                        std::size_t max_bytes) {
   std::string topic, payload;
-  bool complete = false;
-  try {
-    complete = readFrames(sock_, topic, payload, max_bytes);
-  } catch (const std::range_error&) {
-    return Received::kNone;
-  }
-  if (!complete || topic != topic_) return Received::kMalformed;
+  const Frames f = readFrames(sock_, topic, payload, max_bytes);
+  if (f == Frames::kNone) return Received::kNone;
+  if (f == Frames::kBad || topic != topic_) return Received::kMalformed;
   try {
     // A corrupted length field must not ask for gigabytes (see allocation_cap.hpp).
     const AllocationCap cap(4 * max_bytes + 4096);
