@@ -22,8 +22,8 @@ free_port() {
   echo "no free port" >&2; exit 1
 }
 pp=$(free_port) tp=$(free_port) cp=$(free_port)
-common=(--set "live.pose_endpoint=tcp://127.0.0.1:$pp" --set "live.target_endpoint=tcp://127.0.0.1:$tp"
-        --set "live.command_endpoint=tcp://127.0.0.1:$cp" --set output.plots=false
+common=(--set "live.pose_endpoint=127.0.0.1:$pp" --set "live.target_endpoint=127.0.0.1:$tp"
+        --set "live.command_endpoint=127.0.0.1:$cp" --set output.plots=false
         --set output.rawlog=false --set output.record_timing=false)
 metric() { sed -n "s/^ *\"$2\": \([^,]*\),\{0,1\}$/\1/p" "$1/metrics.json"; }
 fail() { echo "FAIL: $*"; cat "$work"/*.err 2>/dev/null || true; exit 1; }
@@ -58,7 +58,8 @@ kill)
   timeout 20 "$app" plant "${common[@]}" --out "$work/plant" >"$work/plant.out" \
     2>"$work/plant.err" &
   plant=$!
-  sleep 3
+  for _ in $(seq 100); do grep -q ": tracking" "$work/live.err" && break; sleep 0.1; done
+  sleep 2
   pkill -KILL -P "$plant"  # the plant itself, not its `timeout` wrapper
   killed=$(date +%s.%N)
   wait "$live" || fail "live exited with $?"
@@ -80,7 +81,9 @@ signal)
   timeout 20 "$app" plant "${common[@]}" --out "$work/plant" >"$work/plant.out" \
     2>"$work/plant.err" &
   plant=$!
-  sleep 2
+  # Both run their loops (the plant publishes, so its handlers are in place) before the signals.
+  for _ in $(seq 100); do grep -q ": tracking" "$work/live.err" && break; sleep 0.1; done
+  sleep 1.5
   pkill -TERM -P "$plant"
   pkill -INT -P "$live"
   wait "$plant" || fail "plant exited with $? on SIGTERM"

@@ -63,7 +63,7 @@ Usage:
       Sends the stop command when no fresh input came for live.timeout_s, exits after
       live.give_up_s or on SIGINT/SIGTERM. Writes run.csv, metrics.json (deadline
       misses, latency percentiles, dropped messages), config.ini to DIR (default:
-      results/live_<CONFIG name>). Endpoints: --set live.pose_endpoint=tcp://... (doc/live.md).
+      results/live_<CONFIG name>). Endpoints: --set live.pose_endpoint=HOST:PORT (doc/live.md).
   agtrack plant [CONFIG] [--set section.key=value]... [--out DIR]
       The simulated robot and target as live's peer: publishes pose and target each
       period in wall-clock time for simulation.duration_s and applies the commands

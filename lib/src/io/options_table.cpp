@@ -545,12 +545,12 @@ void addLive(std::vector<OptionDef>& t) {
   auto endpoint = [&](const char* k, const char* def, const char* help) {
     t.push_back(base("live", k, OptionKind::kString, def, help));
   };
-  endpoint("pose_endpoint", "tcp://127.0.0.1:5601",
-           "ZeroMQ endpoint of the AMR pose stream (the plant binds a PUB, live connects a SUB)");
-  endpoint("target_endpoint", "tcp://127.0.0.1:5602",
-           "ZeroMQ endpoint of the UAV state stream (the plant binds a PUB, live connects a SUB)");
-  endpoint("command_endpoint", "tcp://127.0.0.1:5603",
-           "ZeroMQ endpoint of the velocity commands (live binds a PUB, the plant connects a SUB)");
+  endpoint("pose_endpoint", "127.0.0.1:5601",
+           "HOST:PORT (TCP) of the AMR pose stream (the plant binds a PUB, live connects a SUB)");
+  endpoint("target_endpoint", "127.0.0.1:5602",
+           "HOST:PORT (TCP) of the UAV state stream (the plant binds a PUB, live connects a SUB)");
+  endpoint("command_endpoint", "127.0.0.1:5603",
+           "HOST:PORT (TCP) of the velocity commands (live binds a PUB, the plant connects a SUB)");
   endpoint("pose_topic", "AMR_POSE", "topic frame of the pose messages (1-64 printable chars)");
   endpoint("target_topic", "UAV_POSE",
            "topic frame of the UAV state messages; also their required sensorLabel");

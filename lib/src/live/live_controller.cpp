@@ -118,7 +118,10 @@ int runController(const Config& config, const std::string& out_dir, const std::a
   ReferenceSample target;
   const double start = wallNow();
   long k = 0, steps = 0, misses = 0, stop_periods = 0, timeouts = 0;
-  bool stopped = false, gave_up = false;
+  // Stopped until both inputs are fresh; the stop command goes out from the first period.
+  bool stopped = true, gave_up = false;
+  err << "agtrack: live: waiting for the pose on " << ls.pose_endpoint << " and the target on "
+      << ls.target_endpoint << "\n";
   double err2 = 0.0;
   long err_n = 0;
   std::vector<double> compute_s;
@@ -160,7 +163,7 @@ int runController(const Config& config, const std::string& out_dir, const std::a
       stopped = true;
       if (worst_age > ls.give_up_s) gave_up = true;
     } else {
-      if (stopped) err << "agtrack: live: inputs back at t = " << t << " s: tracking\n";
+      if (stopped) err << "agtrack: live: pose and target fresh at t = " << t << " s: tracking\n";
       stopped = false;
       TrackerInput in;
       in.t = t;

@@ -4,6 +4,7 @@
 #include <mrpt/serialization/CArchive.h>
 #include <zmq.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -119,16 +120,25 @@ bool waitReadable(const std::vector<ZmqSocket*>& socks, std::chrono::microsecond
 
 namespace {
 
+// HOST:PORT (TCP). ZeroMQ's tcp://HOST:PORT cannot be written in an ini file, where `//`
+// starts a comment.
 std::string endpoint(const Config& c, const std::string& key) {
   const std::string e = c.getString("live", key);
-  const bool scheme =
-      e.rfind("tcp://", 0) == 0 || e.rfind("ipc://", 0) == 0 || e.rfind("inproc://", 0) == 0;
-  if (!scheme || e.size() > 256) {
+  const auto colon = e.rfind(':');
+  const std::string host = colon == std::string::npos ? "" : e.substr(0, colon);
+  const std::string port = colon == std::string::npos ? "" : e.substr(colon + 1);
+  bool ok = !host.empty() && host.size() <= 253 && !port.empty() && port.size() <= 5;
+  for (const char ch : host)
+    ok =
+        ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '*');
+  for (const char ch : port) ok = ok && std::isdigit(static_cast<unsigned char>(ch));
+  if (ok) ok = std::stoi(port) >= 1 && std::stoi(port) <= 65535;
+  if (!ok) {
     throw ConfigError(c.source() + " [live] " + key + " = '" + e +
-                      "': expected a ZeroMQ endpoint tcp://HOST:PORT, ipc://PATH or inproc://NAME "
-                      "(at most 256 characters)");
+                      "': expected HOST:PORT (TCP, e.g. 127.0.0.1:5601; port 1-65535; no "
+                      "tcp:// prefix, `//` starts a comment in ini files)");
   }
-  return e;
+  return "tcp://" + e;
 }
 
 std::string topic(const Config& c, const std::string& key) {

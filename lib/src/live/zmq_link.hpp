@@ -68,8 +68,8 @@ struct LiveSettings {
   std::size_t max_message_bytes = 65536;
 };
 
-/// [live] from a config. Throws ConfigError naming the key for an endpoint that is not
-/// tcp://, ipc:// or inproc://, a bad topic, or give_up_s < timeout_s.
+/// [live] from a config; endpoints HOST:PORT become tcp://HOST:PORT. Throws ConfigError naming
+/// the key for a malformed endpoint or topic, or give_up_s < timeout_s.
 LiveSettings liveSettingsFromConfig(const Config& config);
 
 }  // namespace agtrack::live

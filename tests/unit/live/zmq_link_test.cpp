@@ -28,14 +28,21 @@ TEST(LiveSettings, DefaultsAreLoopbackEndpoints) {
   EXPECT_DOUBLE_EQ(s.timeout_s, 0.25);
 }
 
-TEST(LiveSettings, RejectsANonZeroMqEndpointNamingTheKey) {
+TEST(LiveSettings, RejectsAnOutOfRangePortNamingTheKey) {
   try {
-    liveSettingsFromConfig(liveConfig("pose_endpoint = 127.0.0.1:5601"));
+    liveSettingsFromConfig(liveConfig("pose_endpoint = 127.0.0.1:99999"));
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("live.ini [live] pose_endpoint"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(LiveSettings, AUrlInAnIniFileLosesItsCommentAndIsRejected) {
+  EXPECT_THROW(liveSettingsFromConfig(liveConfig("pose_endpoint = tcp://127.0.0.1:5601")),
+               ConfigError);
+  EXPECT_EQ(liveSettingsFromConfig(liveConfig("pose_endpoint = robot-1.lan:7000")).pose_endpoint,
+            "tcp://robot-1.lan:7000");
 }
 
 TEST(LiveSettings, RejectsATopicWithSpacesAndGiveUpBeforeTimeout) {
