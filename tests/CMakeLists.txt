@@ -4,7 +4,7 @@ include(GoogleTest)
 
 set(AGTRACK_TEST_LIBS agtrack agtrack_warnings GTest::gtest
     mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
-    mrpt::system NLopt::nlopt ${OpenCV_LIBS} ZLIB::ZLIB)
+    mrpt::system NLopt::nlopt ${OpenCV_LIBS} ZLIB::ZLIB ${ZMQ_LIBRARY})
 
 function(agtrack_test_target name glob)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${glob})
@@ -14,7 +14,7 @@ function(agtrack_test_target name glob)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${AGTRACK_TEST_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src ${CMAKE_CURRENT_SOURCE_DIR})
-  target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${ZMQ_INCLUDE_DIR})
   target_compile_definitions(${name} PRIVATE
     AGTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AGTRACK_APP_PATH="$<TARGET_FILE:agtrack_app>")
@@ -89,6 +89,22 @@ if(AGTRACK_BUILD_TESTS)
       target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     endif()
   endforeach()
+endif()
+
+# Live mode on loopback (tests/live): agtrack plant + agtrack live as processes, the plant killed
+# mid-run, and 1000 malformed messages from live_fuzz_sender.
+if(AGTRACK_BUILD_TESTS)
+  add_executable(live_fuzz_sender live/live_fuzz_sender.cpp)
+  target_link_libraries(live_fuzz_sender PRIVATE agtrack_warnings mrpt::obs mrpt::kinematics
+                                                 mrpt::serialization mrpt::io ${ZMQ_LIBRARY})
+  target_include_directories(live_fuzz_sender SYSTEM PRIVATE ${ZMQ_INCLUDE_DIR})
+  foreach(case loopback kill signal fuzz)
+    add_test(NAME Live.${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live/live_test.sh
+                     $<TARGET_FILE:agtrack_app> $<TARGET_FILE:live_fuzz_sender> ${case})
+    set_tests_properties(Live.${case} PROPERTIES TIMEOUT 40)
+  endforeach()
+  set_tests_properties(Live.loopback PROPERTIES RUN_SERIAL TRUE)  # wall-clock deadlines
 endif()
 
 # The installed package as a consumer sees it (tests/install): install into a prefix under the
