@@ -104,7 +104,8 @@ if(AGTRACK_BUILD_TESTS)
                      $<TARGET_FILE:agtrack_app> $<TARGET_FILE:live_fuzz_sender> ${case})
     set_tests_properties(Live.${case} PROPERTIES TIMEOUT 40)
   endforeach()
-  set_tests_properties(Live.loopback PROPERTIES RUN_SERIAL TRUE)  # wall-clock deadlines
+  # Wall-clock deadlines (the stop within timeout_s + one period): no other test shares the cores.
+  set_tests_properties(Live.loopback Live.kill Live.signal PROPERTIES RUN_SERIAL TRUE)
 endif()
 
 # The installed package as a consumer sees it (tests/install): install into a prefix under the
