@@ -102,7 +102,7 @@ if(AGTRACK_BUILD_TESTS)
     add_test(NAME Live.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live/live_test.sh
                      $<TARGET_FILE:agtrack_app> $<TARGET_FILE:live_fuzz_sender> ${case})
-    set_tests_properties(Live.${case} PROPERTIES TIMEOUT 40)
+    set_tests_properties(Live.${case} PROPERTIES TIMEOUT 60)
   endforeach()
   # Wall-clock deadlines (the stop within timeout_s + one period): no other test shares the cores.
   set_tests_properties(Live.loopback Live.kill Live.signal PROPERTIES RUN_SERIAL TRUE)

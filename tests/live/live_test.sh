@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # agtrack live + agtrack plant on 127.0.0.1 (ctest). Usage: live_test.sh AGTRACK FUZZ_SENDER CASE
-#   loopback: plant and live for 15 s of the default scenario; both exit 0 and the plant's
-#             steady-state error (7.5-15 s) is within 3x of the in-process run's.
+#   loopback: plant and live for 20 s of the default scenario; both exit 0 and the plant's
+#             steady-state error (10-20 s) is within 3x of the in-process run's.
 #   kill:     the plant is killed after 3 s; live stops within timeout_s + one period and
 #             exits 0 after give_up_s.
 #   signal:   SIGTERM to the plant and SIGINT to live: both exit 0 with complete outputs.
@@ -30,12 +30,12 @@ fail() { echo "FAIL: $*"; cat "$work"/*.err 2>/dev/null || true; exit 1; }
 
 case $case in
 loopback)
-  ss=(--set simulation.duration_s=15 --set metrics.steady_state_start_s=7.5)
-  timeout 25 "$app" live "${common[@]}" "${ss[@]}" --set live.give_up_s=1 --out "$work/live" \
+  ss=(--set simulation.duration_s=20 --set metrics.steady_state_start_s=10)
+  timeout 35 "$app" live "${common[@]}" "${ss[@]}" --set live.give_up_s=1 --out "$work/live" \
     >"$work/live.out" 2>"$work/live.err" &
   live=$!
   sleep 0.2
-  timeout 22 "$app" plant "${common[@]}" "${ss[@]}" --out "$work/plant" \
+  timeout 30 "$app" plant "${common[@]}" "${ss[@]}" --out "$work/plant" \
     >"$work/plant.out" 2>"$work/plant.err" || fail "plant exited with $?"
   wait "$live" || fail "live exited with $?"
   "$app" run "${common[@]}" "${ss[@]}" --quiet --out "$work/inproc" >/dev/null
