@@ -98,14 +98,24 @@ if(AGTRACK_BUILD_TESTS)
   target_link_libraries(live_fuzz_sender PRIVATE agtrack_warnings mrpt::obs mrpt::kinematics
                                                  mrpt::serialization mrpt::io ${ZMQ_LIBRARY})
   target_include_directories(live_fuzz_sender SYSTEM PRIVATE ${ZMQ_INCLUDE_DIR})
-  foreach(case loopback kill signal fuzz)
+  # Under AddressSanitizer a live period takes longer than the 20 ms it is given (measured: 276
+  # deadline misses in 1000 periods, latency p99 110 ms), so the wall-clock cases run in the
+  # plain build only; the malformed-message case runs under the sanitizers too.
+  if(AGTRACK_SANITIZE)
+    set(live_cases fuzz)
+  else()
+    set(live_cases loopback kill signal fuzz)
+  endif()
+  foreach(case ${live_cases})
     add_test(NAME Live.${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live/live_test.sh
                      $<TARGET_FILE:agtrack_app> $<TARGET_FILE:live_fuzz_sender> ${case})
     set_tests_properties(Live.${case} PROPERTIES TIMEOUT 60)
   endforeach()
   # Wall-clock deadlines (the stop within timeout_s + one period): no other test shares the cores.
-  set_tests_properties(Live.loopback Live.kill Live.signal PROPERTIES RUN_SERIAL TRUE)
+  if(NOT AGTRACK_SANITIZE)
+    set_tests_properties(Live.loopback Live.kill Live.signal PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endif()
 
 # The installed package as a consumer sees it (tests/install): install into a prefix under the
