@@ -139,8 +139,7 @@ void ModelPredictiveController::Impl::refineStart(MpcResult& r) {
         sides.swap(next_sides);
       }
       if (!ok) return;
-      trial = start + step;
-      clampToBounds(trial);
+      clampToBounds(trial);  // trial = start + step from the last side pass
       const double ft = problem.cost(trial.data(), trial_gradient.data());
       ++r.summary.evaluations;
       accepted = std::isfinite(ft) && ft < f;

@@ -46,6 +46,7 @@ class NloptBackend final : public SolverBackend {
   void configure(int dim, int m);
   SolveSummary run(Eigen::VectorXd& x);
   double maxViolation(const Eigen::VectorXd& x);
+  double startCost(const Eigen::VectorXd& start);
 
   static double costThunk(unsigned n, const double* x, double* grad, void* data) {
     auto* self = static_cast<NloptBackend*>(data);
@@ -70,7 +71,6 @@ class NloptBackend final : public SolverBackend {
   NlpCallbacks* problem_ = nullptr;
   int evaluations_ = 0;
   bool non_finite_ = false;
-  double start_cost_ = HUGE_VAL;  // cost at the (clamped) start point, for kLbfgs
   std::vector<double> x_, lb_, ub_, tol_, c_;
 };
 
@@ -107,6 +107,17 @@ double NloptBackend::maxViolation(const Eigen::VectorXd& x) {
   return worst;
 }
 
+// Cost at the start point as NLopt got it (clamped to the box); only on the failure path.
+double NloptBackend::startCost(const Eigen::VectorXd& start) {
+  std::vector<double> s(static_cast<size_t>(dim_));
+  for (int i = 0; i < dim_; ++i) {
+    const auto k = static_cast<size_t>(i);
+    s[k] = std::min(std::max(start(i), lb_[k]), ub_[k]);
+  }
+  ++evaluations_;
+  return problem_->cost(s.data(), nullptr);
+}
+
 SolveSummary NloptBackend::run(Eigen::VectorXd& x) {
   SolveSummary s;
   double f = HUGE_VAL;
@@ -140,7 +151,7 @@ SolveSummary NloptBackend::run(Eigen::VectorXd& x) {
     // LD_LBFGS reports a line search that cannot improve any more (near the optimum, after the
     // Gauss-Newton start) as a generic failure: with a finite cost no higher than the start's it
     // is the roundoff limit above.
-    if (options_.algorithm == MpcAlgorithm::kLbfgs && std::isfinite(f) && f <= start_cost_) {
+    if (options_.algorithm == MpcAlgorithm::kLbfgs && std::isfinite(f) && f <= startCost(x)) {
       s.status = SolveStatus::kOk;
       s.message.clear();
     }
@@ -170,11 +181,6 @@ SolveSummary NloptBackend::minimize(NlpCallbacks& problem, Eigen::VectorXd& x,
     }
     opt_->set_lower_bounds(lb_);
     opt_->set_upper_bounds(ub_);
-    start_cost_ = HUGE_VAL;
-    if (options_.algorithm == MpcAlgorithm::kLbfgs) {
-      start_cost_ = problem.cost(x_.data(), nullptr);
-      ++evaluations_;
-    }
     s = run(x);
     if (s.status == SolveStatus::kOk && maxViolation(x) > kInfeasibleTol) {
       s.status = SolveStatus::kInfeasible;
