@@ -14,8 +14,10 @@ namespace agtrack {
 namespace {
 
 // Largest single buffer one entry may need: a megapixel image or point cloud is a few tens of
-// MiB; a corrupt length asks for gigabytes.
+// MiB; a corrupt length asks for gigabytes. And the most one entry may allocate in all (a
+// corrupt observation count in a sensory frame grows a deque chunk by chunk).
 constexpr std::size_t kMaxRawlogAllocation = std::size_t{256} << 20;
+constexpr std::size_t kMaxRawlogEntryAllocations = std::size_t{256} << 20;
 constexpr std::uint64_t kMaxRawlogDecodedBytes = std::uint64_t{8} << 30;
 constexpr std::size_t kMaxRawlogEntries = 20000000;
 
@@ -40,7 +42,7 @@ void forEachRawlogEntry(
       throw DataError(where + ": more than " + std::to_string(kMaxRawlogEntries) + " entries");
     }
     mrpt::serialization::CSerializable::Ptr obj;
-    AllocationCap cap(kMaxRawlogAllocation);
+    AllocationCap cap(kMaxRawlogAllocation, kMaxRawlogEntryAllocations);
     try {
       obj = archive.ReadObject();
     } catch (const mrpt::serialization::CExceptionEOF&) {
@@ -49,6 +51,11 @@ void forEachRawlogEntry(
       throw DataError(where + " is truncated (file ends inside it)");
     } catch (const std::exception& e) {
       if (!stream.problem().empty()) throw DataError(where + ": " + stream.problem());
+      if (cap.refusedTotal()) {
+        throw DataError(where + " is corrupt: decoding it needs more than " +
+                        describeBytes(kMaxRawlogEntryAllocations) +
+                        " of memory in all (a length or count field is too large)");
+      }
       if (cap.refused() > 0) {
         throw DataError(where + " is corrupt: a length field asks for " +
                         describeBytes(cap.refused()) + " (more than " +

@@ -97,7 +97,7 @@ ZmqSocket::Received ZmqSocket::receive(mrpt::serialization::CSerializable::Ptr& 
   if (f == Frames::kBad || topic != topic_) return Received::kMalformed;
   try {
     // A corrupted length field must not ask for gigabytes (see allocation_cap.hpp).
-    const AllocationCap cap(4 * max_bytes + 4096);
+    const AllocationCap cap(4 * max_bytes + 4096, 64 * max_bytes + 65536);
     mrpt::io::CMemoryStream buf;
     buf.assignMemoryNotOwn(payload.data(), payload.size());
     auto ar = mrpt::serialization::archiveFrom(buf);
