@@ -22,6 +22,7 @@ free_port() {
   echo "no free port" >&2; exit 1
 }
 pp=$(free_port) tp=$(free_port) cp=$(free_port)
+endpoints="127.0.0.1:$pp,127.0.0.1:$tp,127.0.0.1:$cp"
 common=(--set "live.pose_endpoint=127.0.0.1:$pp" --set "live.target_endpoint=127.0.0.1:$tp"
         --set "live.command_endpoint=127.0.0.1:$cp" --set output.plots=false
         --set output.rawlog=false --set output.record_timing=false)
@@ -69,16 +70,19 @@ kill)
   grep -q "stop command sent" "$work/live.err" || fail "no stop message on stderr"
   # The first stop after tracking began: the pose was at most timeout_s + one period old.
   age=$(awk -F, 'NR > 1 && $16 == 0 { tracked = 1 } tracked && $16 == 1 { print $11; exit }' \
-    "$work/live/run.csv")
+    "$work/live/live.csv")
   echo "pose age at the stop command: $age s (timeout_s 0.25 + period 0.02)"
   awk -v a="$age" 'BEGIN { exit !(a != "" && a > 0.25 && a <= 0.25 + 0.02 + 0.005) }' ||
     fail "stop came at pose age '$age' s"
   awk -v t="$took" 'BEGIN { exit !(t >= 1.5 && t <= 3.5) }' || fail "live took $t s to exit"
   ;;
 signal)
-  timeout 20 "$app" live "${common[@]}" --out "$work/live" >"$work/live.out" 2>"$work/live.err" &
+  # With --endpoints instead of the three --set, and every output on.
+  outputs=(--endpoints "$endpoints" --set output.record_timing=false)
+  timeout 20 "$app" live "${outputs[@]}" --out "$work/live" >"$work/live.out" \
+    2>"$work/live.err" &
   live=$!
-  timeout 20 "$app" plant "${common[@]}" --out "$work/plant" >"$work/plant.out" \
+  timeout 20 "$app" plant "${outputs[@]}" --out "$work/plant" >"$work/plant.out" \
     2>"$work/plant.err" &
   plant=$!
   # Both run their loops (the plant publishes, so its handlers are in place) before the signals.
@@ -96,7 +100,12 @@ signal)
     steps=$(metric "$work/$d" steps)
     echo "$d: $rows rows, $steps steps"
     [ "$rows" = "${steps%.*}" ] && [ "$rows" -gt 50 ] || fail "$d: $rows rows for $steps steps"
+    for f in run.rawlog config.ini plots/top_view.png; do
+      [ -s "$work/$d/$f" ] || fail "$d: no $f"
+    done
   done
+  live_rows=$(($(wc -l <"$work/live/live.csv") - 1)) run_rows=$(($(wc -l <"$work/live/run.csv") - 1))
+  [ "$live_rows" = "$run_rows" ] || fail "live: live.csv has $live_rows rows, run.csv $run_rows"
   ;;
 fuzz)
   timeout 20 "$app" live "${common[@]}" --set live.give_up_s=1 --out "$work/live" \

@@ -34,10 +34,36 @@ class StopSignals {
   void (*old_term_)(int);
 };
 
+// --endpoints POSE,TARGET,COMMAND: the three live.*_endpoint options in one flag (an empty
+// item keeps the config's value), applied after the --set overrides.
+void addEndpointOverrides(CommandArgs& a) {
+  const std::string text = a.value("--endpoints");
+  if (!a.values.count("--endpoints")) return;
+  std::vector<std::string> items(1);
+  for (const char c : text) {
+    if (c == ',') {
+      items.emplace_back();
+    } else {
+      items.back() += c;
+    }
+  }
+  if (items.size() != 3) {
+    throw UsageError(
+        "--endpoints needs POSE,TARGET,COMMAND (three HOST:PORT separated by commas, "
+        "an empty one keeps the config's), got '" +
+        text + "'");
+  }
+  const char* keys[] = {"pose_endpoint", "target_endpoint", "command_endpoint"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!items[i].empty()) a.overrides.push_back(std::string("live.") + keys[i] + "=" + items[i]);
+  }
+}
+
 template <typename Run>
 int liveProcess(const std::vector<std::string>& args, const std::string& name, Run run,
                 std::ostream& out, std::ostream& err) {
-  const CommandArgs a = parseCommandArgs(args, name);
+  CommandArgs a = parseCommandArgs(args, name, {"--endpoints"});
+  addEndpointOverrides(a);
   const Config config = loadConfig(a, name);
   const std::string out_dir =
       a.out_dir.empty()

@@ -7,8 +7,10 @@
 #include <iomanip>
 #include <thread>
 
+#include "agtrack/io/run_output.hpp"
 #include "agtrack/metrics/metrics.hpp"
 #include "agtrack/model/tracking_error.hpp"
+#include "agtrack/sim/closed_loop.hpp"
 #include "agtrack/tracker.hpp"
 #include "live.hpp"
 #include "messages.hpp"
@@ -102,8 +104,16 @@ int runController(const Config& config, const std::string& out_dir, const std::a
   Tracker tracker(config);
   const double T = tracker.period();
   std::filesystem::create_directories(out_dir);
-  std::ofstream csv(std::filesystem::path(out_dir) / "run.csv");
-  if (!csv) throw std::runtime_error("cannot write " + out_dir + "/run.csv");
+  const RunFolderLock folder(out_dir);
+  const bool record_timing = config.getBool("output", "record_timing");
+  // The usual run outputs (run.csv, run.rawlog, plots, metrics.json) from the controller's
+  // view: the received pose stands for the robot's (unknown) true pose; the wall-clock
+  // details of each period go to live.csv.
+  RunOutputWriter outputs(out_dir, config.effectiveIni(), config.getBool("output", "rawlog"),
+                          config.getBool("output", "plots"));
+  const std::string live_csv = (std::filesystem::path(out_dir) / "live.csv").string();
+  std::ofstream csv(live_csv);
+  if (!csv) throw std::runtime_error("cannot write " + live_csv);
   csv << "t,pose_x,pose_y,pose_theta,target_t,target_x,target_y,target_theta,target_v,target_w,"
          "pose_age_s,target_age_s,v,w,status,stopped,compute_s,position_error\n"
       << std::setprecision(9);
@@ -184,6 +194,19 @@ int runController(const Config& config, const std::string& out_dir, const std::a
         << pose_age << ',' << target_age << ',' << out.command(0) << ',' << out.command(1) << ','
         << toString(out.status) << ',' << (stopped ? 1 : 0) << ',' << sent - now << ','
         << (pose && tgt ? positionError(p, target.pose()) : 0.0) << '\n';
+    StepRecord r;
+    r.t = t;
+    r.pose = r.odometry = r.measured = p;
+    r.reference = target;
+    r.reference_age_s = target_age;
+    r.command = r.applied = out.command;
+    if (pose && tgt) {
+      r.error = referenceFrameError(p, target.pose());
+      r.position_error = positionError(p, target.pose());
+    }
+    r.diagnostics = out.diagnostics;
+    if (!record_timing) r.diagnostics.solve_time_s = 0.0;
+    outputs.add(r);
     ++steps;
     ++k;
     if (gave_up) break;
@@ -207,8 +230,9 @@ int runController(const Config& config, const std::string& out_dir, const std::a
   m.add("latency_max_s", percentile(c.latency_s, 1.0));
   m.add("compute_p99_s", percentile(compute_s, 0.99));
   m.add("rms_measured_error_m", err_n ? std::sqrt(err2 / static_cast<double>(err_n)) : 0.0);
-  std::ofstream(std::filesystem::path(out_dir) / "config.ini") << config.effectiveIni();
-  std::ofstream(std::filesystem::path(out_dir) / "metrics.json") << m.toJson();
+  csv.close();
+  if (!csv) throw std::runtime_error("cannot write " + live_csv);
+  outputs.finish(m);
   err << "agtrack: live: " << steps << " periods, " << misses << " deadline misses, latency p99 "
       << std::setprecision(3) << m.get("latency_p99_s") * 1e3 << " ms, " << m.get("dropped_total")
       << " messages dropped" << (gave_up ? ", gave up" : "") << "\n";
