@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 
+#include "agtrack/io/run_output.hpp"
 #include "bad_input_runner.hpp"
 
 namespace agtrack::test {
@@ -70,6 +71,46 @@ TEST(RunFolder, ASecondRunIntoAFolderInUseFailsAtOnceAndTheFirstFinishes) {
   std::ifstream ini(out / "config.ini");
   const std::string text((std::istreambuf_iterator<char>(ini)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("simulation.duration_s=120"), std::string::npos) << "not the first run's";
+  fs::remove_all(dir);
+}
+
+// The experiments lock their folder too (a shard its own shard folder, so that the shards of
+// one folder run side by side): each fails at once, exit 2, while another process holds it.
+TEST(RunFolder, ExperimentsIntoAFolderInUseFailAtOnce) {
+  const fs::path dir = freshFolder("experiments");
+  const std::vector<std::string> small = {"--quiet", "--set", "simulation.duration_s=1", "--set",
+                                          "metrics.steady_state_start_s=0"};
+  auto with = [&](std::vector<std::string> args, const fs::path& out) {
+    args.insert(args.end(), small.begin(), small.end());
+    return into(args, out);
+  };
+  const fs::path out = dir / "out";
+  auto refused = [&](const std::vector<std::string>& args, const fs::path& locked) {
+    const RunFolderLock held(locked.string());
+    const ProcessResult r = runAppProcess(args, dir);
+    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("another agtrack run is writing into this folder"), std::string::npos)
+        << args[0] << ": " << r.err;
+    EXPECT_LT(r.seconds, 10.0) << args[0];
+  };
+  refused(with({"sweep", "--set-grid", "mpc.horizon=10,20"}, out), out);
+  refused(with({"montecarlo", "--runs", "2"}, out), out);
+  refused(with({"compare", "--variants", "mpc,kanayama"}, out), out);
+  const std::vector<std::string> shard0 =
+      with({"montecarlo", "--runs", "2", "--shard", "0/2"}, out);
+  const std::vector<std::string> shard1 =
+      with({"montecarlo", "--runs", "2", "--shard", "1/2"}, out);
+  refused(shard1, out / "shards" / "1");
+  EXPECT_TRUE(finishedRunMarkers(dir).empty());
+  {
+    // The shards of one folder run side by side: shard 0 runs while shard 1 is held.
+    const RunFolderLock other((out / "shards" / "1").string());
+    const ProcessResult r = runAppProcess(shard0, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  ASSERT_EQ(runAppProcess(shard1, dir).exit_code, 0);
+  refused({"merge", out.string()}, out);
+  EXPECT_EQ(runAppProcess({"merge", out.string()}, dir).exit_code, 0);
   fs::remove_all(dir);
 }
 

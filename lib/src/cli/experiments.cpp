@@ -38,12 +38,6 @@ std::function<void(int, int)> progressBar(const CommandArgs& a, std::ostream& er
   };
 }
 
-void prepareOutDir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(dir + ": cannot create output folder: " + ec.message());
-}
-
 template <typename T>
 std::vector<T> pick(const std::vector<T>& all, const std::vector<int>& runs) {
   std::vector<T> some;
@@ -84,13 +78,14 @@ int runExperiment(const CommandArgs& a, Experiment e, const Config& base, std::o
   const std::vector<Config> configs = e.runConfigs(base, runs);  // checked before any output
   const std::string prefix = std::string(experimentKindName(e.kind)) + "_";
   const std::string dir = a.out_dir.empty() ? defaultOutDir(configName(a), prefix) : a.out_dir;
-  prepareOutDir(dir);
   if (!sharded) {
+    const RunFolderLock folder(dir);  // a second command into dir fails at once
     out << writeReport(dir, e, runSome(a, e, configs, runs, dir, err));
     return kExitOk;
   }
   const std::string definition = experimentDefinition(e);
   const std::string shard_dir = shardDir(dir, shard.index);
+  const RunFolderLock folder(shard_dir);  // the shards of one dir run side by side
   beginShard(dir, shard, definition);
   const auto metrics = runSome(a, e, configs, runs, (fs::path(shard_dir) / "runs").string(), err);
   finishShard(dir, shard, definition, e.runCount(), runs, metrics);
@@ -172,7 +167,8 @@ int mergeCommand(const std::vector<std::string>& args, std::ostream& out) {
         "'merge' takes exactly one OUT folder (the --out of the shards) and no options");
   }
   const std::string& dir = a.positional.front();
-  const ShardSet shards = readShards(dir);
+  const ShardSet shards = readShards(dir);  // names a missing folder before the lock makes it
+  const RunFolderLock folder(dir);
   const Experiment e =
       parseExperimentDefinition(shards.definition, shardDir(dir, 0) + "/experiment.txt");
   if (e.runCount() != static_cast<int>(shards.metrics.size())) {
@@ -196,7 +192,7 @@ int robustnessCommand(const std::vector<std::string>& args, std::ostream& out, s
   const std::string dir =
       a.out_dir.empty() ? "results/robustness_" + fs::path(a.positional.front()).stem().string()
                         : a.out_dir;
-  prepareOutDir(dir);
+  const RunFolderLock folder(dir);
   const auto outcomes =
       runBatchMetrics(configs, threadsOf(a), progressBar(a, err), studyLabels(study));
   const std::string md = robustnessMarkdown(study, outcomes);
