@@ -16,6 +16,17 @@ option(AGTRACK_BUILD_TESTS "Build unit and scenario tests" ON)
 option(AGTRACK_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
 option(AGTRACK_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AGTRACK_FUZZ "Also build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+option(AGTRACK_PRECOMPILED_HEADERS "Precompile the standard, Eigen and GoogleTest headers" ON)
+
+# The headers nearly every translation unit parses (a third of a test's compile time),
+# precompiled once per target.
+set(AGTRACK_PCH_HEADERS <algorithm> <cmath> <filesystem> <functional> <map> <memory> <sstream>
+    <stdexcept> <string> <vector> <Eigen/Core> <Eigen/Cholesky> <Eigen/LU>)
+function(agtrack_precompile target)
+  if(AGTRACK_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${AGTRACK_PCH_HEADERS} ${ARGN})
+  endif()
+endfunction()
 
 # Sanitizers apply to every target (library, app, tests) so that the whole ctest runs under them;
 # an undefined-behaviour report aborts instead of printing and going on.
@@ -29,8 +40,11 @@ if(AGTRACK_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "AGTRACK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  # Coverage instrumentation for the fuzzers' feedback; the fuzz executables add the driver.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage instrumentation for the fuzzers' feedback goes on the code they fuzz only (the
+  # input parsers of lib/src/io, lib/CMakeLists.txt) and the fuzz executables add the driver:
+  # on the whole library it made the sanitizer ctest several times slower (a comparison
+  # callback in every Eigen loop).
+  set(AGTRACK_FUZZ_COVERAGE_FLAGS -fsanitize=fuzzer-no-link)
 endif()
 
 # Warnings apply to our own targets only (see agtrack_warnings below).

@@ -18,7 +18,15 @@ add_custom_command(
   COMMENT "Embedding config/default.ini")
 
 add_library(agtrack ${AGTRACK_SOURCES} ${AGTRACK_EMBED_CPP})
+if(AGTRACK_FUZZ)  # the parsers the fuzz targets of tests/fuzz drive
+  file(GLOB AGTRACK_FUZZED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+  # (a precompiled header must be built with the same instrumentation: these go without)
+  set_source_files_properties(${AGTRACK_FUZZED_SOURCES} PROPERTIES
+                              COMPILE_OPTIONS "${AGTRACK_FUZZ_COVERAGE_FLAGS}"
+                              SKIP_PRECOMPILE_HEADERS ON)
+endif()
 add_library(agtrack::agtrack ALIAS agtrack)
+agtrack_precompile(agtrack)
 target_include_directories(agtrack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

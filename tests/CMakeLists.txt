@@ -6,12 +6,20 @@ set(AGTRACK_TEST_LIBS agtrack agtrack_warnings GTest::gtest
     mrpt::poses mrpt::kinematics mrpt::obs mrpt::config mrpt::io mrpt::serialization
     mrpt::system NLopt::nlopt ${OpenCV_LIBS} ZLIB::ZLIB ${ZMQ_LIBRARY})
 
+# A GoogleTest executable from the sources matching `glob`. Its tests become ctest entries one
+# per test (gtest_discover_tests), or one per suite with PER_SUITE (tests/gtest_suites.cmake:
+# for executables of many short tests, where starting a process costs more than the test).
 function(agtrack_test_target name glob)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "PER_SUITE" "" "")
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${glob})
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
+  agtrack_precompile(${name} <gtest/gtest.h>)
+  # Test code is compiled for compile time (-O1 is a quarter faster to build than -O3 and
+  # keeps the same IEEE results); the library under test keeps the build type's flags.
+  target_compile_options(${name} PRIVATE -O1)
   target_link_libraries(${name} PRIVATE ${AGTRACK_TEST_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${ZMQ_INCLUDE_DIR})
@@ -19,11 +27,25 @@ function(agtrack_test_target name glob)
     AGTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AGTRACK_APP_PATH="$<TARGET_FILE:agtrack_app>")
   add_dependencies(${name} agtrack_app)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  if(NOT arg_PER_SUITE)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    return()
+  endif()
+  set(suites ${CMAKE_CURRENT_BINARY_DIR}/${name}_suites.cmake)
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:${name}> -DCTEST_FILE=${suites}
+            -DWORKING_DIR=${CMAKE_CURRENT_BINARY_DIR} -DTIMEOUT=300
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/gtest_suites.cmake
+    COMMENT "Listing the test suites of ${name}" VERBATIM)
+  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_include.cmake)
+  file(WRITE ${include_file}
+       "if(EXISTS [=[${suites}]=])\n  include([=[${suites}]=])\nelse()\n"
+       "  add_test(${name}_NOT_BUILT ${name}_NOT_BUILT)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
 endfunction()
 
 if(AGTRACK_BUILD_TESTS)
-  agtrack_test_target(agtrack_unit_tests ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+  agtrack_test_target(agtrack_unit_tests ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp PER_SUITE)
   agtrack_test_target(agtrack_scenario_tests ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*_test.cpp)
 endif()
 
@@ -86,6 +108,7 @@ if(AGTRACK_BUILD_TESTS)
       add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
       target_link_libraries(fuzz_${target} PRIVATE agtrack agtrack_allocation_hooks
                                                    agtrack_warnings)
+      target_compile_options(fuzz_${target} PRIVATE ${AGTRACK_FUZZ_COVERAGE_FLAGS})
       target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     endif()
   endforeach()

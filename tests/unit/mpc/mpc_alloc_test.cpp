@@ -30,8 +30,13 @@ void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
   ++g_allocations;
   return std::malloc(size == 0 ? 1 : size);
 }
+// GCC 12 at -O1 sees malloc'ed blocks of the replaced operator new reach free() through the
+// replaced delete and warns of a mismatch that is the very point of the replacement.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace agtrack {
 namespace {
