@@ -285,7 +285,8 @@ void addMpcSolver(std::vector<OptionDef>& t) {
       number("mpc", "xtol_rel", "1e-6", "NLopt relative tolerance on the unknowns", 1e-15, 1));
   t.push_back(number("mpc", "ftol_rel", "1e-10", "NLopt relative tolerance on the cost", 1e-15, 1));
   t.push_back(integer("mpc", "max_evaluations", "0",
-                      "cost evaluations per NLopt solve; 0 = 100 + 5 horizon with lbfgs, else 1000",
+                      "cost evaluations per NLopt solve; 0 = 100 + 5 horizon with lbfgs, else "
+                      "1000; mma, ccsaq, auglag: at most 20000 / horizon",
                       0, 10000));
   t.push_back(number("mpc", "max_solve_time_s", "0",
                      "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)",

@@ -1,6 +1,7 @@
 #include "agtrack/mpc/options.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -92,6 +93,13 @@ void validateBounds(const MpcOptions& o) {
   }
 }
 
+// The algorithm as a config value (mpc.algorithm = slsqp).
+std::string configName(MpcAlgorithm a) {
+  std::string name = algorithmName(a);
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name;
+}
+
 bool lbfgsApplies(const MpcOptions& o) {
   return o.formulation == MpcFormulation::kReduced && !o.state_bounds;
 }
@@ -104,9 +112,20 @@ void validateSolver(const MpcOptions& o) {
   if (a != MpcAlgorithm::kLbfgs && o.horizon > MpcOptions::kMaxDenseHorizon) {
     fail("horizon", o.horizon,
          std::string("must be <= ") + std::to_string(MpcOptions::kMaxDenseHorizon) + " with " +
-             algorithmName(a) + " (a dense O(n^3) subproblem); up to " +
+             configName(a) + " (a dense O(n^3) subproblem); up to " +
              std::to_string(MpcOptions::kMaxHorizon) +
              " with algorithm = lbfgs (formulation = reduced, state_bounds = false)");
+  }
+  const bool slow =
+      a == MpcAlgorithm::kMma || a == MpcAlgorithm::kCcsaq || a == MpcAlgorithm::kAuglag;
+  const long work = static_cast<long>(o.resolved().max_evaluations) * o.horizon;
+  if (slow && work > MpcOptions::kMaxSlowAlgorithmWork) {
+    fail("max_evaluations", o.max_evaluations,
+         "gives " + std::to_string(o.resolved().max_evaluations) + " evaluations x horizon " +
+             std::to_string(o.horizon) + " = " + std::to_string(work) + " per step, more than " +
+             std::to_string(MpcOptions::kMaxSlowAlgorithmWork) + " with " + configName(a) +
+             " (many dense iterations): shorten mpc.horizon, lower mpc.max_evaluations or use "
+             "slsqp or lbfgs");
   }
   if (o.gauss_newton_iterations < 0 || o.gauss_newton_iterations > 50) {
     fail("gauss_newton_iterations", o.gauss_newton_iterations, "must be in [0, 50]");

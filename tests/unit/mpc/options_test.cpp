@@ -113,6 +113,35 @@ TEST(MpcOptions, HorizonAboveTheDenseLimitNeedsLbfgs) {
       "horizon");
 }
 
+TEST(MpcOptions, SlowAlgorithmsHaveABoundedEvaluationBudget) {
+  // 1000 evaluations (the default) at horizon 20 is the most MMA, CCSAQ and AUGLAG may do.
+  for (const MpcAlgorithm a : {MpcAlgorithm::kMma, MpcAlgorithm::kCcsaq, MpcAlgorithm::kAuglag}) {
+    MpcOptions o;
+    o.algorithm = a;
+    EXPECT_NO_THROW(o.validate(0.02)) << algorithmName(a);
+    o.horizon = 10;
+    o.max_evaluations = 2000;
+    EXPECT_NO_THROW(o.validate(0.02)) << algorithmName(a);
+    expectRejected(
+        [a](MpcOptions& p) {
+          p.algorithm = a;
+          p.horizon = 21;
+        },
+        "max_evaluations");
+    expectRejected(
+        [a](MpcOptions& p) {
+          p.algorithm = a;
+          p.max_evaluations = 1001;
+        },
+        "max_evaluations");
+  }
+  MpcOptions slsqp;  // the dense horizon limit alone bounds SLSQP (measured 0.6 s/s at n = 50)
+  slsqp.algorithm = MpcAlgorithm::kSlsqp;
+  slsqp.horizon = MpcOptions::kMaxDenseHorizon;
+  slsqp.max_evaluations = 10000;
+  EXPECT_NO_THROW(slsqp.validate(0.02));
+}
+
 TEST(MpcOptions, AutoResolvesToLbfgsOnlyWhereGaussNewtonApplies) {
   MpcOptions o;
   EXPECT_EQ(o.resolved().algorithm, MpcAlgorithm::kLbfgs);

@@ -111,6 +111,10 @@ struct MpcOptions {
 
   /// Largest horizon of the dense algorithms (all but kLbfgs): their subproblem is O(n^3).
   static constexpr int kMaxDenseHorizon = 50;
+  /// Largest max_evaluations x horizon of kMma, kCcsaq and kAuglag (their iterations are
+  /// many and dense): 1000 evaluations at n = 20, about 1.1 s of CPU per simulated second from
+  /// a 1 m initial error (auglag; 15 s at n = 50, 69 s with 10000 evaluations).
+  static constexpr int kMaxSlowAlgorithmWork = 20000;
   /// Largest horizon with kLbfgs (O(n) per evaluation and Gauss-Newton step).
   static constexpr int kMaxHorizon = 400;
 
