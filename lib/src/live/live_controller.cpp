@@ -103,8 +103,7 @@ int runController(const Config& config, const std::string& out_dir, const std::a
   const LiveSettings ls = liveSettingsFromConfig(config);
   Tracker tracker(config);
   const double T = tracker.period();
-  std::filesystem::create_directories(out_dir);
-  const RunFolderLock folder(out_dir);
+  const RunFolderLock folder(out_dir);  // creates out_dir
   const bool record_timing = config.getBool("output", "record_timing");
   // The usual run outputs (run.csv, run.rawlog, plots, metrics.json) from the controller's
   // view: the received pose stands for the robot's (unknown) true pose; the wall-clock
@@ -189,11 +188,6 @@ int runController(const Config& config, const std::string& out_dir, const std::a
     compute_s.push_back(sent - now);
     if (sent > tick + T) ++misses;
     const Pose2 p = pose ? pose->pose : Pose2::Zero();
-    csv << t << ',' << p(0) << ',' << p(1) << ',' << p(2) << ',' << target.t << ',' << target.x
-        << ',' << target.y << ',' << target.theta << ',' << target.v << ',' << target.w << ','
-        << pose_age << ',' << target_age << ',' << out.command(0) << ',' << out.command(1) << ','
-        << toString(out.status) << ',' << (stopped ? 1 : 0) << ',' << sent - now << ','
-        << (pose && tgt ? positionError(p, target.pose()) : 0.0) << '\n';
     StepRecord r;
     r.t = t;
     r.pose = r.odometry = r.measured = p;
@@ -207,6 +201,11 @@ int runController(const Config& config, const std::string& out_dir, const std::a
     r.diagnostics = out.diagnostics;
     if (!record_timing) r.diagnostics.solve_time_s = 0.0;
     outputs.add(r);
+    csv << t << ',' << p(0) << ',' << p(1) << ',' << p(2) << ',' << target.t << ',' << target.x
+        << ',' << target.y << ',' << target.theta << ',' << target.v << ',' << target.w << ','
+        << pose_age << ',' << target_age << ',' << out.command(0) << ',' << out.command(1) << ','
+        << toString(out.status) << ',' << (stopped ? 1 : 0) << ',' << sent - now << ','
+        << r.position_error << '\n';
     ++steps;
     ++k;
     if (gave_up) break;

@@ -108,7 +108,8 @@ void validateSolver(const MpcOptions& o) {
   if (o.algorithm == MpcAlgorithm::kLbfgs && !lbfgsApplies(o)) {
     fail("algorithm", "lbfgs", "needs formulation = reduced and state_bounds = false");
   }
-  const MpcAlgorithm a = o.resolved().algorithm;
+  const MpcOptions resolved = o.resolved();
+  const MpcAlgorithm a = resolved.algorithm;
   if (a != MpcAlgorithm::kLbfgs && o.horizon > MpcOptions::kMaxDenseHorizon) {
     fail("horizon", o.horizon,
          std::string("must be <= ") + std::to_string(MpcOptions::kMaxDenseHorizon) + " with " +
@@ -118,10 +119,10 @@ void validateSolver(const MpcOptions& o) {
   }
   const bool slow =
       a == MpcAlgorithm::kMma || a == MpcAlgorithm::kCcsaq || a == MpcAlgorithm::kAuglag;
-  const long work = static_cast<long>(o.resolved().max_evaluations) * o.horizon;
+  const long work = static_cast<long>(resolved.max_evaluations) * o.horizon;
   if (slow && work > MpcOptions::kMaxSlowAlgorithmWork) {
     fail("max_evaluations", o.max_evaluations,
-         "gives " + std::to_string(o.resolved().max_evaluations) + " evaluations x horizon " +
+         "gives " + std::to_string(resolved.max_evaluations) + " evaluations x horizon " +
              std::to_string(o.horizon) + " = " + std::to_string(work) + " per step, more than " +
              std::to_string(MpcOptions::kMaxSlowAlgorithmWork) + " with " + configName(a) +
              " (many dense iterations): shorten mpc.horizon, lower mpc.max_evaluations or use "
