@@ -69,4 +69,14 @@ void forEachRawlogEntry(
   }
 }
 
+bool decodedBool(const bool& stored, const std::string& where, const char* field) {
+  unsigned char byte = 0;
+  std::memcpy(&byte, &stored, 1);
+  if (byte > 1) {
+    throw DataError(where + " is corrupt: " + field + " holds the byte " + std::to_string(byte) +
+                    ", not a bool (0 or 1)");
+  }
+  return byte == 1;
+}
+
 }  // namespace agtrack

@@ -3,6 +3,7 @@
 
 #include <mrpt/serialization/CSerializable.h>
 
+#include <cstring>
 #include <functional>
 #include <string>
 
@@ -15,5 +16,10 @@ namespace agtrack {
 void forEachRawlogEntry(
     const std::string& path,
     const std::function<void(const mrpt::serialization::CSerializable::Ptr&, size_t)>& visit);
+
+/// A bool member of a decoded object, read as its stored byte: MRPT reads a bool as raw bytes,
+/// so a corrupt file can leave a value that is neither 0 nor 1, and reading that as a bool is
+/// undefined behaviour. Throws DataError naming `where` and `field` for any other byte.
+bool decodedBool(const bool& stored, const std::string& where, const char* field);
 
 }  // namespace agtrack

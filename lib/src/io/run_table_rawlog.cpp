@@ -44,7 +44,7 @@ double runTime(const mrpt::Clock::time_point& stamp) {
   return std::round((mrpt::Clock::toDouble(stamp) - kRawlogTimeOrigin) * 1e7) / 1e7;
 }
 
-void takeObject(const CSerializable::Ptr& obj, size_t entry, Streams& s) {
+void takeObject(const std::string& path, const CSerializable::Ptr& obj, size_t entry, Streams& s) {
   using mrpt::obs::CObservationOdometry;
   using mrpt::obs::CObservationRobotPose;
   if (auto rp = std::dynamic_pointer_cast<CObservationRobotPose>(obj)) {
@@ -58,7 +58,8 @@ void takeObject(const CSerializable::Ptr& obj, size_t entry, Streams& s) {
   } else if (auto odo = std::dynamic_pointer_cast<CObservationOdometry>(obj)) {
     if (odo->sensorLabel != kOdometryLabel) return;
     const double nan = std::nan("");
-    const bool vel = odo->hasVelocities;
+    const bool vel = decodedBool(odo->hasVelocities,
+                                 path + ": rawlog entry " + std::to_string(entry), "hasVelocities");
     s.odometry.add(runTime(odo->timestamp), entry,
                    {{"x_odo", odo->odometry.x()},
                     {"y_odo", odo->odometry.y()},
@@ -73,7 +74,7 @@ void takeObject(const CSerializable::Ptr& obj, size_t entry, Streams& s) {
 Streams readStreams(const std::string& path) {
   Streams s;
   forEachRawlogEntry(
-      path, [&](const CSerializable::Ptr& obj, size_t entry) { takeObject(obj, entry, s); });
+      path, [&](const CSerializable::Ptr& obj, size_t entry) { takeObject(path, obj, entry, s); });
   return s;
 }
 
