@@ -25,6 +25,7 @@ function(agtrack_test_target name glob)
   target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${ZMQ_INCLUDE_DIR})
   target_compile_definitions(${name} PRIVATE
     AGTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AGTRACK_BINARY_DIR="${PROJECT_BINARY_DIR}"
     AGTRACK_APP_PATH="$<TARGET_FILE:agtrack_app>")
   add_dependencies(${name} agtrack_app)
   if(NOT arg_PER_SUITE)
@@ -162,4 +163,33 @@ if(AGTRACK_BUILD_TESTS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_embed_test.cmake)
   set_tests_properties(Install.EmbedExampleBuildsAndTracksAgainstTheInstalledPackage
                        PROPERTIES TIMEOUT 120)
+endif()
+
+# The library's layers (lib/layers.cmake): a header of a higher layer is not found with a lower
+# layer's include path, and a layer finds its own headers and those of the layers below.
+if(AGTRACK_BUILD_TESTS)
+  foreach(check
+      "model agtrack/sim/scenario.hpp missing"
+      "mpc agtrack/observer/harmonic_observer.hpp missing"
+      "control agtrack/sim/closed_loop.hpp missing"
+      "metrics agtrack/sim/closed_loop.hpp missing"
+      "io agtrack/io/run_output.hpp missing"
+      "setup agtrack/sim/scenario.hpp missing"
+      "tracker agtrack/sim/plant.hpp missing"
+      "sim agtrack/sim/scenario.hpp missing"
+      "scenario agtrack/io/run_output.hpp missing"
+      "report agtrack/sim/sweep.hpp missing"
+      "scenario agtrack/sim/scenario.hpp found"
+      "experiments agtrack/sim/sweep.hpp found")
+    string(REPLACE " " ";" check "${check}")
+    list(GET check 0 layer)
+    list(GET check 1 header)
+    list(GET check 2 expect)
+    string(REGEX REPLACE "[/.]" "_" name "${layer}_${header}")
+    add_test(NAME Layers.${name}_${expect}
+             COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DHEADER=${header}
+                     -DEXPECT=${expect} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layers/${name}
+                     "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:agtrack_${layer},AGTRACK_INCLUDE_TREES>,|>|$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,|>"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/include_check.cmake)
+  endforeach()
 endif()

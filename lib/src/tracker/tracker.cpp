@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "agtrack/io/config.hpp"
-#include "agtrack/sim/scenario.hpp"
+#include "agtrack/setup/controller_setup.hpp"
 
 namespace agtrack {
 

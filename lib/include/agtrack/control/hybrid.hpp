@@ -7,9 +7,9 @@
 
 #include "agtrack/control/controller.hpp"
 #include "agtrack/control/pose_estimator.hpp"
+#include "agtrack/disturbance/channel.hpp"
 #include "agtrack/model/actuator.hpp"
 #include "agtrack/observer/harmonic_observer.hpp"
-#include "agtrack/sim/closed_loop.hpp"
 
 namespace agtrack {
 

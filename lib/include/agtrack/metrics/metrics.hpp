@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "agtrack/sim/closed_loop.hpp"
+#include "agtrack/metrics/step_record.hpp"
 
 namespace agtrack {
 

@@ -12,7 +12,7 @@
 #include "agtrack/io/run_output.hpp"
 #include "agtrack/io/run_table.hpp"
 #include "agtrack/model/tracking_error.hpp"
-#include "rawlog_stream.hpp"
+#include "io/rawlog_stream.hpp"
 
 namespace agtrack {
 

@@ -12,7 +12,7 @@
 #include "agtrack/io/config.hpp"
 #include "agtrack/io/path_loader.hpp"
 #include "agtrack/io/run_output.hpp"
-#include "input_file.hpp"
+#include "io/input_file.hpp"
 
 namespace agtrack {
 

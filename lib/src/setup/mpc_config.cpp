@@ -1,6 +1,6 @@
 // Reading [mpc] from a Config.
 #include "agtrack/control/mpc_controller.hpp"
-#include "agtrack/sim/scenario.hpp"
+#include "agtrack/setup/controller_setup.hpp"
 
 namespace agtrack {
 

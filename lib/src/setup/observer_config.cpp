@@ -3,8 +3,8 @@
 // plant-only terms: frequency_scale, bias, step, noise, unmodeled sinusoids).
 #include <string>
 
-#include "../io/options_table.hpp"
-#include "agtrack/sim/scenario.hpp"
+#include "agtrack/setup/controller_setup.hpp"
+#include "io/options_table.hpp"
 
 namespace agtrack {
 
