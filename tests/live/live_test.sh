@@ -68,12 +68,15 @@ kill)
   echo "live exited $took s after the plant was killed"
   [ "$(metric "$work/live" gave_up)" = 1 ] || fail "live did not give up"
   grep -q "stop command sent" "$work/live.err" || fail "no stop message on stderr"
-  # The first stop after tracking began: the pose was at most timeout_s + one period old.
-  age=$(awk -F, 'NR > 1 && $16 == 0 { tracked = 1 } tracked && $16 == 1 { print $11; exit }' \
+  # The first stop after tracking began: the older of the two inputs (pose_age_s, target_age_s;
+  # the plant sends both, so either may be the last to go stale) was past timeout_s by at most
+  # one period.
+  age=$(awk -F, 'NR > 1 && $16 == 0 { tracked = 1 }
+                 tracked && $16 == 1 { print ($11 > $12 ? $11 : $12); exit }' \
     "$work/live/live.csv")
-  echo "pose age at the stop command: $age s (timeout_s 0.25 + period 0.02)"
+  echo "older input's age at the stop command: $age s (timeout_s 0.25 + period 0.02)"
   awk -v a="$age" 'BEGIN { exit !(a != "" && a > 0.25 && a <= 0.25 + 0.02 + 0.005) }' ||
-    fail "stop came at pose age '$age' s"
+    fail "stop came at an input age of '$age' s"
   awk -v t="$took" 'BEGIN { exit !(t >= 1.5 && t <= 3.5) }' || fail "live took $t s to exit"
   ;;
 signal)

@@ -39,13 +39,11 @@ class StopSignals {
 void addEndpointOverrides(CommandArgs& a) {
   const std::string text = a.value("--endpoints");
   if (!a.values.count("--endpoints")) return;
-  std::vector<std::string> items(1);
-  for (const char c : text) {
-    if (c == ',') {
-      items.emplace_back();
-    } else {
-      items.back() += c;
-    }
+  std::vector<std::string> items;
+  try {
+    items = splitCommaList(text, "--endpoints '" + text + "'");
+  } catch (const ConfigError& e) {
+    throw UsageError(e.what());
   }
   if (items.size() != 3) {
     throw UsageError(

@@ -122,7 +122,8 @@ struct Parser {
   }
 
   void tell(const std::string& value) {
-    for (std::string item : splitList(value)) {
+    for (std::string item : splitCommaList(value, where)) {
+      item = toLower(item);
       if (item == "actuator") {
         study.controllers.back().tell_actuator = true;
       } else if (item == "pose_noise") {
@@ -131,14 +132,6 @@ struct Parser {
         fail("tell = '" + item + "': expected actuator and/or pose_noise");
       }
     }
-  }
-
-  static std::vector<std::string> splitList(const std::string& value) {
-    std::vector<std::string> out;
-    std::istringstream in(value);
-    std::string item;
-    while (std::getline(in, item, ',')) out.push_back(toLower(trimBlanks(item)));
-    return out;
   }
 
   void studyEntry(const std::string& key, const std::string& value) {

@@ -15,26 +15,6 @@ namespace agtrack {
 
 namespace {
 
-// Splits on commas at bracket depth 0; throws on unbalanced brackets.
-std::vector<std::string> splitValues(const std::string& list, const std::string& where) {
-  std::vector<std::string> values;
-  std::string current;
-  int depth = 0;
-  for (const char ch : list) {
-    if (ch == '[') ++depth;
-    if (ch == ']' && --depth < 0) throw ConfigError(where + ": ']' without a matching '['");
-    if (ch == ',' && depth == 0) {
-      values.push_back(trimBlanks(current));
-      current.clear();
-    } else {
-      current += ch;
-    }
-  }
-  if (depth != 0) throw ConfigError(where + ": '[' without a matching ']'");
-  values.push_back(trimBlanks(current));
-  return values;
-}
-
 std::string valueOf(const std::string& assignment) {
   return assignment.substr(assignment.find('=') + 1);
 }
@@ -62,7 +42,7 @@ GridAxis parseGridAxis(const std::string& text) {
       axis.key.find_first_of(" \t") != std::string::npos) {
     throw ConfigError(where + ": the key must be section.key, got '" + axis.key + "'");
   }
-  axis.values = splitValues(text.substr(eq + 1), where);
+  axis.values = splitCommaList(text.substr(eq + 1), where);
   for (std::size_t i = 0; i < axis.values.size(); ++i) {
     if (axis.values[i].empty()) {
       throw ConfigError(where + ": value " + std::to_string(i + 1) + " is empty");

@@ -89,19 +89,15 @@ std::vector<std::string> parseVariantList(const std::string& list) {
                       joinNames(knownVariants()));
   }
   std::vector<std::string> names;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = list.find(',', start);
-    const std::string name = trimBlanks(list.substr(start, comma - start));
+  for (const std::string& name : splitCommaList(list, "controller variant list '" + list + "'")) {
     if (name.empty()) throw ConfigError("empty entry in controller variant list '" + list + "'");
     variantOverrides(name);  // throws for an unknown name
     if (std::find(names.begin(), names.end(), name) != names.end()) {
       throw ConfigError("controller variant '" + name + "' listed twice in '" + list + "'");
     }
     names.push_back(name);
-    if (comma == std::string::npos) return names;
-    start = comma + 1;
   }
+  return names;
 }
 
 std::string comparisonMarkdown(const std::vector<std::string>& names,

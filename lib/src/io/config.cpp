@@ -159,6 +159,25 @@ std::string trimBlanks(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
+std::vector<std::string> splitCommaList(const std::string& text, const std::string& what) {
+  std::vector<std::string> items;
+  std::string current;
+  int depth = 0;
+  for (const char ch : text) {
+    if (ch == '[') ++depth;
+    if (ch == ']' && --depth < 0) throw ConfigError(what + ": ']' without a matching '['");
+    if (ch == ',' && depth == 0) {
+      items.push_back(trimBlanks(current));
+      current.clear();
+    } else {
+      current += ch;
+    }
+  }
+  if (depth != 0) throw ConfigError(what + ": '[' without a matching ']'");
+  items.push_back(trimBlanks(current));
+  return items;
+}
+
 std::string toLower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

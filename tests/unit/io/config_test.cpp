@@ -131,6 +131,18 @@ TEST(ValueParsers, VectorsAndMatricesHaveStrictShapes) {
   EXPECT_THROW(parseVector("[1 x]", "v"), ConfigError);
 }
 
+TEST(ValueParsers, CommaListsSplitOutsideBracketsAndKeepEmptyItems) {
+  using Items = std::vector<std::string>;
+  EXPECT_EQ(splitCommaList(" a , [1, 2] ,b", "l"), (Items{"a", "[1, 2]", "b"}));
+  EXPECT_EQ(splitCommaList(",,tcp://[::1]:5555", "l"), (Items{"", "", "tcp://[::1]:5555"}));
+  EXPECT_EQ(splitCommaList("", "l"), (Items{""}));
+  EXPECT_EQ(splitCommaList("a,", "l"), (Items{"a", ""}));
+  test::expectThrowWith<ConfigError>([] { splitCommaList("a, [1, 2", "sweep x"); },
+                                     {"sweep x: '[' without a matching ']'"});
+  test::expectThrowWith<ConfigError>([] { splitCommaList("a], b", "sweep x"); },
+                                     {"sweep x: ']' without a matching '['"});
+}
+
 TEST(ValueParsers, EmptyAndDegenerateLiteralsAreErrorsNotCrashes) {
   for (const char* text : {"[]", "[ ]", "[", "]", ""}) {
     test::expectThrowWith<ConfigError>([&] { parseMatrix(text, "mpc.v"); }, {"mpc.v"});

@@ -74,6 +74,11 @@ Eigen::MatrixXd parseMatrix(const std::string& text, const std::string& what);
 
 /// `text` without leading and trailing blanks (space, tab, CR, LF).
 std::string trimBlanks(const std::string& text);
+/// The items of a comma-separated list, each trimmed, split only at commas outside brackets
+/// ("a, [1, 2], b" has three items). Empty items are kept ("a,,b" has three, "" one): the caller
+/// decides whether they mean something. Throws ConfigError "`what`: ..." for an unbalanced
+/// bracket.
+std::vector<std::string> splitCommaList(const std::string& text, const std::string& what);
 /// ASCII lower case (ini sections and keys are case-insensitive).
 std::string toLower(std::string text);
 
