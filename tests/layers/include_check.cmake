@@ -17,7 +17,8 @@ if(EXPECT STREQUAL "found")
   endif()
 elseif(result EQUAL 0)
   message(FATAL_ERROR "${HEADER} compiled: the layer below it can include it")
-elseif(NOT errors MATCHES "${HEADER}: No such file or directory")
+elseif(NOT errors MATCHES "${HEADER}: No such file or directory" AND  # gcc
+       NOT errors MATCHES "'${HEADER}' file not found")  # clang
   message(FATAL_ERROR "${HEADER} failed for another reason than not being found:\n${errors}")
 else()
   message(STATUS "${HEADER} is not visible from this layer, as it should be")
