@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/option_bindings.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
@@ -272,8 +273,10 @@ std::vector<std::string> toldBelief(const Config& world, const StudyController& 
     told.push_back("controller.assumed_delay_s=" + number(world.getDouble("robot", "delay_s")));
   }
   if (k.tell_pose_noise) {
-    const double xy = world.getDouble("disturbance", "pose_noise_xy_m");
-    const double th = world.getDouble("disturbance", "pose_noise_theta_rad");
+    DisturbanceOptions truth;
+    disturbanceBindings().read(world, truth);
+    const double xy = truth.pose_noise_xy_m;
+    const double th = truth.pose_noise_theta_rad;
     if (xy > 0.0 && th > 0.0) {
       told.push_back("estimator.type=kalman");
       told.push_back("estimator.position_std_m=" + number(xy));

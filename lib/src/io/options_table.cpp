@@ -3,6 +3,8 @@
 #include <cctype>
 #include <string>
 
+#include "io/option_bindings.hpp"
+
 namespace agtrack {
 
 namespace {
@@ -10,6 +12,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Positions: 10,000 km covers UTM coordinates; recorded paths have the same bound (path_loader).
 constexpr double kMaxCoord = 1e7;
+
+// The rows of the options bound to a struct (io/option_bindings.cpp), defaults from the struct.
+template <class S>
+void append(std::vector<OptionDef>& t, const OptionBindings<S>& bindings) {
+  for (OptionDef& d : bindings.definitions()) t.push_back(std::move(d));
+}
 
 OptionDef base(const char* s, const char* k, OptionKind kind, const char* def, const char* help) {
   OptionDef d;
@@ -217,226 +225,10 @@ void addDisturbanceBlocks(std::vector<OptionDef>& t) {
   }
 }
 
-void addMpcCost(std::vector<OptionDef>& t) {
-  t.push_back(choice("mpc", "model", "unicycle",
-                     "prediction model: unicycle (eq. 1 vs the previewed reference) or polar "
-                     "(the paper's eqs. 20-21, alpha frozen; for reproduction)",
-                     {"unicycle", "polar"}));
-  t.push_back(integer("mpc", "horizon", "20",
-                      "prediction horizon n [steps]; above 50 only with algorithm lbfgs", 1, 400));
-  t.push_back(number("mpc", "dt_pred_s", "0",
-                     "prediction period [s]; 0 = the control period; else a multiple of it", 0, 1));
-  t.push_back(choice("mpc", "preview", "full",
-                     "reference over the horizon: full (known future) or constant_twist (eq. 2 "
-                     "from the received state)",
-                     {"full", "constant_twist"}));
-  t.push_back(bounded(mat("mpc", "v", "[10 0 0; 0 10 0; 0 0 0.1]",
-                          "V of eq. 22 on [e_long e_lat e_theta] (polar: [e theta_e -])", 3, 3),
-                      -1e6, 1e6));
-  t.push_back(number("mpc", "terminal_factor", "10",
-                     "multiplies the position part of V at the last step (not the heading)", 0,
-                     1e4));
-  t.push_back(
-      bounded(mat("mpc", "y", "[0.1 0; 0 0.1]", "Y of eq. 22 on the input increments du", 2, 2),
-              -1e6, 1e6));
-  t.push_back(bounded(
-      mat("mpc", "w", "[1 0; 0 1]", "W of eq. 22 on the relaxing factor gamma", 2, 2), -1e6, 1e6));
-}
-
-void addMpcBounds(std::vector<OptionDef>& t) {
-  t.push_back(bounded(
-      vec("mpc", "u_min", "", "lower bound of u_m [m/s rad/s] (empty: -robot limits)", 2, true),
-      -100, 100));
-  t.push_back(bounded(
-      vec("mpc", "u_max", "", "upper bound of u_m [m/s rad/s] (empty: robot limits)", 2, true),
-      -100, 100));
-  t.push_back(bounded(
-      vec("mpc", "du_min", "[-0.05 -0.2]", "lower bound of du per prediction step", 2), -100, 100));
-  t.push_back(bounded(
-      vec("mpc", "du_max", "[0.05 0.2]", "upper bound of du per prediction step", 2), -100, 100));
-  t.push_back(
-      bounded(vec("mpc", "c_min", "[-0.05 -0.05]", "relaxing-factor gain c_min (< 0, eq. 23)", 2),
-              -100, 100));
-  t.push_back(
-      bounded(vec("mpc", "c_max", "[0.05 0.05]", "relaxing-factor gain c_max (> 0, eq. 23)", 2),
-              -100, 100));
-  t.push_back(boolean("mpc", "state_bounds", "false", "bound the predicted error state"));
-  t.push_back(bounded(vec("mpc", "p_min", "[-1 -1 -3]", "lower state bound (with state_bounds)", 3),
-                      -kMaxCoord, kMaxCoord));
-  t.push_back(bounded(vec("mpc", "p_max", "[1 1 3]", "upper state bound (with state_bounds)", 3),
-                      -kMaxCoord, kMaxCoord));
-}
-
-void addMpcSolver(std::vector<OptionDef>& t) {
-  t.push_back(choice("mpc", "formulation", "reduced",
-                     "reduced (u_m unknowns, gamma eliminated) or literal (du and gamma, eqs. "
-                     "29-31); same optimum",
-                     {"reduced", "literal"}));
-  t.push_back(choice("mpc", "algorithm", "auto",
-                     "NLopt algorithm; auto = lbfgs for the reduced unicycle problem without "
-                     "state bounds (after the Gauss-Newton steps), else slsqp",
-                     {"auto", "slsqp", "mma", "ccsaq", "auglag", "lbfgs"}));
-  t.push_back(boolean("mpc", "precondition", "true",
-                      "reduced form: solve in Gauss-Newton-scaled coordinates"));
-  t.push_back(choice("mpc", "gradient", "analytic",
-                     "analytic (adjoint) or finite_difference (benchmark baseline)",
-                     {"analytic", "finite_difference"}));
-  t.push_back(
-      number("mpc", "xtol_rel", "1e-6", "NLopt relative tolerance on the unknowns", 1e-15, 1));
-  t.push_back(number("mpc", "ftol_rel", "1e-10", "NLopt relative tolerance on the cost", 1e-15, 1));
-  t.push_back(integer("mpc", "max_evaluations", "0",
-                      "cost evaluations per NLopt solve; 0 = 100 + 5 horizon with lbfgs, else "
-                      "1000; mma, ccsaq, auglag: at most 20000 / horizon",
-                      0, 10000));
-  t.push_back(number("mpc", "max_solve_time_s", "0",
-                     "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)",
-                     0, 60));
-  t.push_back(boolean("mpc", "warm_start", "true", "start from the shifted previous plan"));
-  t.push_back(integer("mpc", "gauss_newton_iterations", "20",
-                      "at most this many projected Gauss-Newton (Riccati, O(n)) steps on the "
-                      "start plan before NLopt, fewer once converged (reduced unicycle without "
-                      "state bounds; 0 = none)",
-                      0, 50));
-  t.push_back(choice("mpc", "feedforward", "planned",
-                     "with the observer: planned (the MPC bounds the applied u_m - u_d over the "
-                     "horizon, the estimate propagated forward) or post (paper Remark 4: "
-                     "subtracted after the solve, then clipped)",
-                     {"planned", "post"}));
-  t.push_back(choice("mpc", "integration", "euler",
-                     "unicycle prediction: euler (eq. 1) or "
-                     "exact_arc",
-                     {"euler", "exact_arc"}));
-}
-
-// Plant-only terms: an observer with model = disturbance copies the blocks, never these.
-void addUnmodeledDisturbance(std::vector<OptionDef>& t) {
-  t.push_back(number("disturbance", "frequency_scale", "1",
-                     "plant only: multiplies the frequency of every oscillating block", 0, 10,
-                     true));
-  t.push_back(vec("disturbance", "bias", "[0 0]",
-                  "plant only: constant added to the channel disturbance (v w) or (e theta_e)", 2));
-  t.back().min = -10;
-  t.back().max = 10;
-  t.push_back(number("disturbance", "step_time_s", "0",
-                     "plant only: time from which `step` is added [s]", 0, 1e6));
-  t.push_back(vec("disturbance", "step", "[0 0]",
-                  "plant only: step added to the channel disturbance from step_time_s on", 2));
-  t.back().min = -10;
-  t.back().max = 10;
-  t.push_back(vec("disturbance", "noise_std", "[0 0]",
-                  "plant only: std. deviation of band-limited noise on the channel disturbance",
-                  2));
-  t.back().min = 0;
-  t.back().max = 10;
-  t.push_back(number("disturbance", "noise_bandwidth_hz", "1",
-                     "plant only: corner of the first-order low-pass that shapes the noise [Hz]", 0,
-                     1000, true));
-  t.push_back(vec("disturbance", "unmodeled_freq_radps", "",
-                  "plant only: frequencies of extra sinusoids added to d [rad/s]", 0, true));
-  t.back().min = 0;
-  t.back().max = 1e4;
-  t.push_back(vec("disturbance", "unmodeled_amplitude", "",
-                  "plant only: amplitudes of those sinusoids, one per frequency", 0, true));
-  t.back().min = -10;
-  t.back().max = 10;
-}
-
 void addDisturbance(std::vector<OptionDef>& t) {
-  t.push_back(boolean("disturbance", "enabled", "false", "apply the multi-harmonic disturbance"));
-  t.push_back(choice("disturbance", "channel", "velocity",
-                     "where d enters: velocity (applied (v, w) = u + B_u d) or error_state "
-                     "(paper eq. 7: e and theta_e change by d; polar model)",
-                     {"velocity", "error_state"}));
-  t.push_back(bounded(vec("disturbance", "b_u", "[1 1]", "velocity channel input vector B_u", 2),
-                      -100, 100));
-  t.push_back(boolean("disturbance", "allow_unstable", "false",
-                      "accept blocks with spectral radius > 1 (they grow without bound)"));
-  t.push_back(number("disturbance", "pose_noise_xy_m", "0",
-                     "std. deviation of white noise on the measured x and y [m]", 0, 1));
-  t.push_back(number("disturbance", "pose_noise_theta_rad", "0",
-                     "std. deviation of white noise on the measured heading [rad]", 0, 1));
+  append(t, disturbanceBindings());
   addDisturbanceBlocks(t);
-  addUnmodeledDisturbance(t);
-}
-
-// What lets the observer cope with a disturbance its harmonic model does not describe.
-void addObserverCoping(std::vector<OptionDef>& t) {
-  t.push_back(boolean("observer", "bias_state", "false",
-                      "an integrating mode per channel: rejects biases and steps (kalman gain)"));
-  t.push_back(number("observer", "bias_process_std", "3e-3",
-                     "per-step random walk of the bias mode [m/s, rad/s per step]: how fast it "
-                     "follows slow unmodelled terms",
-                     0, 1));
-  t.push_back(boolean("observer", "adapt_frequency", "false",
-                      "estimate the harmonic frequencies online (extended Kalman filter)"));
-  t.push_back(vec("observer", "frequency_band", "[0.7 1.3]",
-                  "estimated frequencies stay within [lo hi] x nominal (must contain 1)", 2));
-  t.back().min = 0;
-  t.back().max = 10;
-  t.push_back(number("observer", "frequency_process_std", "1e-3",
-                     "per-step random walk of the common frequency scale [1/step]", 0, 0.1));
-  t.push_back(number("observer", "block_frequency_process_std", "0",
-                     "per-step random walk of each block's own frequency correction [1/step] (0 = "
-                     "common scale only)",
-                     0, 0.1));
-}
-
-void addObserver(std::vector<OptionDef>& t) {
-  t.push_back(boolean("observer", "enabled", "false",
-                      "estimate the disturbance and feed it forward (u = u_m - u_d)"));
-  t.push_back(choice("observer", "model", "disturbance",
-                     "the observer's harmonic model: disturbance (copy the nominal blocks of "
-                     "[disturbance], never its plant-only terms) or own (the keys below)",
-                     {"disturbance", "own"}));
-  t.push_back(vec("observer", "freq_radps", "",
-                  "model = own: frequency of each harmonic block [rad/s] (or give z)", 0, true));
-  t.back().min = 0;
-  t.back().max = 1e4;
-  t.push_back(vec("observer", "decay_per_s", "",
-                  "model = own: envelope decay rate per block [1/s] (empty: 0)", 0, true));
-  t.back().min = 0;
-  t.back().max = 1e4;
-  t.push_back(mat("observer", "z", "",
-                  "model = own: the 2x2 transitions Z_i stacked (2N x 2), instead of freq_radps", 0,
-                  2, true));
-  t.back().min = -10;
-  t.back().max = 10;
-  t.push_back(mat("observer", "m", "", "model = own: output rows M_i, one per block (empty: [1 0])",
-                  0, 2, true));
-  t.back().min = -1e3;
-  t.back().max = 1e3;
-  t.push_back(choice("observer", "channel", "velocity",
-                     "model = own: where the observer believes d enters (see [disturbance] "
-                     "channel)",
-                     {"velocity", "error_state"}));
-  t.push_back(vec("observer", "b_u", "[1 1]",
-                  "model = own: the believed velocity-channel direction B_u", 2));
-  t.back().min = -10;
-  t.back().max = 10;
-  t.push_back(choice("observer", "innovation", "auto",
-                     "one-step model of the innovation: pose (eq. 1, exact for the velocity "
-                     "channel), polar (the paper's eq. 12, target motion ignored) or auto (polar "
-                     "for an error-state disturbance, else pose)",
-                     {"auto", "pose", "polar"}));
-  t.push_back(choice("observer", "gain", "kalman",
-                     "kalman: time-varying Riccati gain; fixed: pole placement (constant H)",
-                     {"kalman", "fixed"}));
-  t.push_back(number("observer", "process_std", "1e-3",
-                     "per-step random walk of each harmonic state [m/s per step in the velocity "
-                     "channel]: larger follows model errors faster, passes more noise",
-                     0, 10));
-  t.push_back(number("observer", "measurement_std", "1e-3",
-                     "std. deviation of the one-step prediction error [m, rad]: about sqrt(2) "
-                     "x the pose noise, at least the unmodelled motion per step",
-                     1e-9, 10));
-  t.push_back(
-      number("observer", "initial_std", "1", "prior std. deviation of every state", 1e-9, 1e3));
-  t.push_back(number("observer", "pole_radius", "0.9", "fixed gain: radius of the placed poles", 0,
-                     1, true));
-  t.push_back(number("observer", "min_abs_cos", "0.2",
-                     "polar feed-forward: below this |cos(alpha)| the e-channel term is dropped", 0,
-                     1, true));
-  addObserverCoping(t);
+  append(t, unmodeledDisturbanceBindings());
 }
 
 void addUavMission(std::vector<OptionDef>& t) {
@@ -503,27 +295,7 @@ void addController(std::vector<OptionDef>& t) {
                      "the command delay the controller believes in [s], a multiple of "
                      "simulation.period_s (the plant's is robot.delay_s)",
                      0, 2));
-  t.push_back(number("kanayama", "kx", "2", "longitudinal gain [1/s]", 0, 1e4));
-  t.push_back(number("kanayama", "ky", "60", "lateral gain [1/m^2]", 0, 1e4));
-  t.push_back(number("kanayama", "ktheta", "6", "heading gain [1/m]", 0, 1e4));
-}
-
-void addEstimator(std::vector<OptionDef>& t) {
-  t.push_back(choice("estimator", "type", "none",
-                     "pose filter before the controller and the observer: none or kalman (an "
-                     "extended Kalman filter on the unicycle, driven by the believed commands)",
-                     {"none", "kalman"}));
-  t.push_back(positive("estimator", "position_std_m", "0.005",
-                       "believed std. deviation of the measured x and y [m]", 1));
-  t.push_back(positive("estimator", "heading_std_rad", "0.005",
-                       "believed std. deviation of the measured heading [rad]", 1));
-  t.push_back(positive("estimator", "process_position_std_m", "2e-4",
-                       "believed per-step std. deviation of unpredicted motion (slip, disturbance "
-                       "estimate error) [m per step]",
-                       1));
-  t.push_back(positive("estimator", "process_heading_std_rad", "2e-4",
-                       "believed per-step std. deviation of unpredicted turning [rad per step]",
-                       1));
+  append(t, kanayamaBindings());
 }
 
 void addOutputs(std::vector<OptionDef>& t) {
@@ -574,12 +346,10 @@ std::vector<OptionDef> buildOptionTable() {
   addUavMission(t);
   addUavAirframe(t);
   addController(t);
-  addMpcCost(t);
-  addMpcBounds(t);
-  addMpcSolver(t);
+  append(t, mpcBindings());
   addDisturbance(t);
-  addObserver(t);
-  addEstimator(t);
+  append(t, observerBindings());
+  append(t, estimatorBindings());
   addOutputs(t);
   addLive(t);
   return t;

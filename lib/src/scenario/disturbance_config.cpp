@@ -2,26 +2,15 @@
 #include <string>
 
 #include "agtrack/sim/scenario.hpp"
+#include "io/option_bindings.hpp"
 
 namespace agtrack {
 
 namespace {
 
 UnmodeledDisturbance unmodeledFromConfig(const Config& c) {
-  const std::string s = "disturbance";
   UnmodeledDisturbance u;
-  u.frequency_scale = c.getDouble(s, "frequency_scale");
-  u.bias = c.getVector(s, "bias");
-  u.step_time_s = c.getDouble(s, "step_time_s");
-  u.step = c.getVector(s, "step");
-  u.noise_std = c.getVector(s, "noise_std");
-  u.noise_bandwidth_hz = c.getDouble(s, "noise_bandwidth_hz");
-  if (c.isSet(s, "unmodeled_freq_radps")) {
-    u.unmodeled_freq_radps = c.getVector(s, "unmodeled_freq_radps");
-  }
-  if (c.isSet(s, "unmodeled_amplitude")) {
-    u.unmodeled_amplitude = c.getVector(s, "unmodeled_amplitude");
-  }
+  unmodeledDisturbanceBindings().read(c, u);
   try {
     u.validate();
   } catch (const std::invalid_argument& e) {
@@ -34,13 +23,7 @@ UnmodeledDisturbance unmodeledFromConfig(const Config& c) {
 
 DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
   DisturbanceOptions d;
-  d.enabled = c.getBool("disturbance", "enabled");
-  d.channel = c.getString("disturbance", "channel") == "velocity" ? DisturbanceChannel::kVelocity
-                                                                  : DisturbanceChannel::kErrorState;
-  d.B_u = c.getVector("disturbance", "b_u");
-  d.allow_unstable = c.getBool("disturbance", "allow_unstable");
-  d.pose_noise_xy_m = c.getDouble("disturbance", "pose_noise_xy_m");
-  d.pose_noise_theta_rad = c.getDouble("disturbance", "pose_noise_theta_rad");
+  disturbanceBindings().read(c, d);
   d.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
   d.blocks = disturbanceBlocksFromConfig(c, T);
   d.unmodeled = unmodeledFromConfig(c);

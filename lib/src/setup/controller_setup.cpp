@@ -6,6 +6,7 @@
 
 #include "agtrack/control/hybrid.hpp"
 #include "agtrack/control/kanayama.hpp"
+#include "io/option_bindings.hpp"
 
 namespace agtrack {
 
@@ -51,9 +52,7 @@ std::unique_ptr<Controller> buildController(const Config& c) {
     feedback = buildMpcController(c);
   } else {
     KanayamaGains g;
-    g.kx = c.getDouble("kanayama", "kx");
-    g.ky = c.getDouble("kanayama", "ky");
-    g.ktheta = c.getDouble("kanayama", "ktheta");
+    kanayamaBindings().read(c, g);
     feedback = std::make_unique<KanayamaController>(g);
   }
   const ObserverBelief belief = observerBeliefFromConfig(c);
@@ -62,10 +61,7 @@ std::unique_ptr<Controller> buildController(const Config& c) {
   CompensationOptions co;
   co.actuator = actuatorBeliefFromConfig(c);
   co.estimate_pose = c.getString("estimator", "type") == "kalman";
-  co.estimator.position_std_m = c.getDouble("estimator", "position_std_m");
-  co.estimator.heading_std_rad = c.getDouble("estimator", "heading_std_rad");
-  co.estimator.process_position_std_m = c.getDouble("estimator", "process_position_std_m");
-  co.estimator.process_heading_std_rad = c.getDouble("estimator", "process_heading_std_rad");
+  estimatorBindings().read(c, co.estimator);
   if (!observer && co.actuator.ideal() && !co.estimate_pose) return feedback;
   co.model = model;
   co.channel = belief.channel;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "agtrack/setup/controller_setup.hpp"
+#include "io/option_bindings.hpp"
 #include "io/options_table.hpp"
 
 namespace agtrack {
@@ -76,22 +77,8 @@ std::vector<HarmonicBlock> ownBlocks(const Config& c, double T) {
 
 ObserverOptions observerOptionsFromConfig(const Config& c, const Eigen::Vector2d& direction) {
   ObserverOptions o;
-  const std::string s = "observer";
-  o.gain = c.getString(s, "gain") == "kalman" ? ObserverOptions::Gain::kKalman
-                                              : ObserverOptions::Gain::kFixed;
-  o.process_std = c.getDouble(s, "process_std");
-  o.measurement_std = c.getDouble(s, "measurement_std");
-  o.initial_std = c.getDouble(s, "initial_std");
-  o.pole_radius = c.getDouble(s, "pole_radius");
+  observerBindings().read(c, o);
   o.direction = direction;
-  o.bias_state = c.getBool(s, "bias_state");
-  o.bias_process_std = c.getDouble(s, "bias_process_std");
-  o.adapt_frequency = c.getBool(s, "adapt_frequency");
-  const Eigen::VectorXd band = c.getVector(s, "frequency_band");
-  o.frequency_min_ratio = band(0);
-  o.frequency_max_ratio = band(1);
-  o.scale_process_std = c.getDouble(s, "frequency_process_std");
-  o.block_process_std = c.getDouble(s, "block_frequency_process_std");
   return o;
 }
 
@@ -111,8 +98,10 @@ ObserverBelief observerBeliefFromConfig(const Config& c) {
   const double T = c.getDouble("simulation", "period_s");
   if (c.getString("observer", "model") == "disturbance") {
     b.blocks = disturbanceBlocksFromConfig(c, T);
-    b.channel = channelOf(c.getString("disturbance", "channel"));
-    b.direction = c.getVector("disturbance", "b_u");
+    DisturbanceOptions nominal;  // its channel and direction only, never the plant-only terms
+    disturbanceBindings().readOnly(c, {"channel", "b_u"}, nominal);
+    b.channel = nominal.channel;
+    b.direction = nominal.B_u;
   } else {
     b.own = true;
     b.blocks = ownBlocks(c, T);
@@ -135,8 +124,9 @@ std::optional<HarmonicObserver> observerFromConfig(const Config& c, const Observ
                                           "[observer] model = own"));
   }
   try {
-    const bool allow_unstable = !belief.own && c.getBool("disturbance", "allow_unstable");
-    const Exosystem model(belief.blocks, allow_unstable);
+    DisturbanceOptions nominal;  // with model = disturbance, whether its blocks may grow
+    if (!belief.own) disturbanceBindings().readOnly(c, {"allow_unstable"}, nominal);
+    const Exosystem model(belief.blocks, nominal.allow_unstable);
     checkObservable(model, c.getDouble("simulation", "period_s"));  // messages in rad/s
     return HarmonicObserver(model, output_dim, observerOptionsFromConfig(c, belief.direction));
   } catch (const std::invalid_argument& e) {

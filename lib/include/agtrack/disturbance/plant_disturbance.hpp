@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "agtrack/disturbance/channel.hpp"
 #include "agtrack/disturbance/exosystem.hpp"
 
 namespace agtrack {
@@ -34,6 +35,20 @@ struct UnmodeledDisturbance {
   void validate() const;
   /// True when every term is neutral (the plant sees the blocks only).
   bool neutral() const;
+};
+
+/// The true disturbance acting on the plant, and the noise on the measured pose (plant truth:
+/// nothing here reaches the controller).
+struct DisturbanceOptions {
+  bool enabled = false;
+  DisturbanceChannel channel = DisturbanceChannel::kVelocity;
+  Eigen::Vector2d B_u{1.0, 1.0};
+  std::vector<HarmonicBlock> blocks;  ///< as configured (nominal)
+  bool allow_unstable = false;
+  UnmodeledDisturbance unmodeled;  ///< frequency error, bias, step, noise, extra sinusoids
+  double pose_noise_xy_m = 0.0;
+  double pose_noise_theta_rad = 0.0;
+  std::uint64_t seed = 1;  ///< of the measurement noise
 };
 
 /// The block with the frequency of its complex eigenvalue pair multiplied by `scale` and its

@@ -62,8 +62,10 @@ struct MpcOptions {
 
   // eq. 23. Defaults: QBot 2 / Kobuki limits (design notes erratum 7). du is per prediction
   // step, also for the first increment u_m(k) - u_m(k-1) (one control period) when dt_pred > T.
-  Eigen::Vector2d u_min{-0.7, -3.14159265358979323846};
-  Eigen::Vector2d u_max{0.7, 3.14159265358979323846};
+  // u_min, u_max: the robot's limits as [robot] v_max and w_max give them by default (mpc.u_min
+  // and mpc.u_max default to those).
+  Eigen::Vector2d u_min{-0.7, -3.14159};
+  Eigen::Vector2d u_max{0.7, 3.14159};
   Eigen::Vector2d du_min{-0.05, -0.2};
   Eigen::Vector2d du_max{0.05, 0.2};
   /// Relaxing factor gain coefficients: du_min + gamma c_min <= du <= du_max + gamma c_max.

@@ -16,20 +16,6 @@
 
 namespace agtrack {
 
-/// The true disturbance acting on the plant, and the noise on the measured pose (plant truth:
-/// nothing here reaches the controller).
-struct DisturbanceOptions {
-  bool enabled = false;
-  DisturbanceChannel channel = DisturbanceChannel::kVelocity;
-  Eigen::Vector2d B_u{1.0, 1.0};
-  std::vector<HarmonicBlock> blocks;  ///< as configured (nominal)
-  bool allow_unstable = false;
-  UnmodeledDisturbance unmodeled;  ///< frequency error, bias, step, noise, extra sinusoids
-  double pose_noise_xy_m = 0.0;
-  double pose_noise_theta_rad = 0.0;
-  std::uint64_t seed = 1;  ///< of the measurement noise
-};
-
 struct LoopOptions {
   double period_s = 0.02;
   double duration_s = 60.0;

@@ -1,0 +1,370 @@
+#include "io/option_bindings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+namespace agtrack {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Positions: 10,000 km covers UTM coordinates (the registry's bound, options_table.cpp).
+constexpr double kMaxCoord = 1e7;
+
+OptionDef unboundRow(const char* key, OptionKind kind, const char* def, const char* help) {
+  OptionDef d;
+  d.key = key;
+  d.kind = kind;
+  d.default_value = def;
+  d.help = help;
+  return d;
+}
+
+OptionBindings<MpcOptions> makeMpcBindings() {
+  using O = MpcOptions;
+  OptionBindings<O> b("mpc");
+  b.choice("model", &O::model, {{"unicycle", MpcModel::kUnicycle}, {"polar", MpcModel::kPolar}},
+           "prediction model: unicycle (eq. 1 vs the previewed reference) or polar "
+           "(the paper's eqs. 20-21, alpha frozen; for reproduction)");
+  b.integer("horizon", &O::horizon, 1, O::kMaxHorizon,
+            "prediction horizon n [steps]; above 50 only with algorithm lbfgs");
+  b.number("dt_pred_s", &O::dt_pred, 0, 1,
+           "prediction period [s]; 0 = the control period; else a multiple of it");
+  OptionDef preview = unboundRow("preview", OptionKind::kChoice, "full",
+                                 "reference over the horizon: full (known future) or "
+                                 "constant_twist (eq. 2 from the received state)");
+  preview.choices = {"full", "constant_twist"};
+  b.unbound(preview);
+  b.matrix("v", &O::V, -1e6, 1e6, "V of eq. 22 on [e_long e_lat e_theta] (polar: [e theta_e -])");
+  b.number("terminal_factor", &O::terminal_factor, 0, 1e4,
+           "multiplies the position part of V at the last step (not the heading)");
+  b.matrix("y", &O::Y, -1e6, 1e6, "Y of eq. 22 on the input increments du");
+  b.matrix("w", &O::W, -1e6, 1e6, "W of eq. 22 on the relaxing factor gamma");
+  for (const auto& [key, help] :
+       {std::pair{"u_min", "lower bound of u_m [m/s rad/s] (empty: -robot limits)"},
+        std::pair{"u_max", "upper bound of u_m [m/s rad/s] (empty: robot limits)"}}) {
+    OptionDef u = unboundRow(key, OptionKind::kVector, "", help);
+    u.rows = 2;
+    u.optional = true;
+    u.min = -100;
+    u.max = 100;
+    b.unbound(u);
+  }
+  b.matrix("du_min", &O::du_min, -100, 100, "lower bound of du per prediction step");
+  b.matrix("du_max", &O::du_max, -100, 100, "upper bound of du per prediction step");
+  b.matrix("c_min", &O::c_min, -100, 100, "relaxing-factor gain c_min (< 0, eq. 23)");
+  b.matrix("c_max", &O::c_max, -100, 100, "relaxing-factor gain c_max (> 0, eq. 23)");
+  b.boolean("state_bounds", &O::state_bounds, "bound the predicted error state");
+  b.matrix("p_min", &O::p_min, -kMaxCoord, kMaxCoord, "lower state bound (with state_bounds)");
+  b.matrix("p_max", &O::p_max, -kMaxCoord, kMaxCoord, "upper state bound (with state_bounds)");
+  b.choice("formulation", &O::formulation,
+           {{"reduced", MpcFormulation::kReduced}, {"literal", MpcFormulation::kLiteral}},
+           "reduced (u_m unknowns, gamma eliminated) or literal (du and gamma, eqs. "
+           "29-31); same optimum");
+  b.choice("algorithm", &O::algorithm,
+           {{"auto", MpcAlgorithm::kAuto},
+            {"slsqp", MpcAlgorithm::kSlsqp},
+            {"mma", MpcAlgorithm::kMma},
+            {"ccsaq", MpcAlgorithm::kCcsaq},
+            {"auglag", MpcAlgorithm::kAuglag},
+            {"lbfgs", MpcAlgorithm::kLbfgs}},
+           "NLopt algorithm; auto = lbfgs for the reduced unicycle problem without "
+           "state bounds (after the Gauss-Newton steps), else slsqp");
+  b.boolean("precondition", &O::precondition,
+            "reduced form: solve in Gauss-Newton-scaled coordinates");
+  b.choice(
+      "gradient", &O::gradient,
+      {{"analytic", MpcGradient::kAnalytic}, {"finite_difference", MpcGradient::kFiniteDifference}},
+      "analytic (adjoint) or finite_difference (benchmark baseline)");
+  b.number("xtol_rel", &O::xtol_rel, 1e-15, 1, "NLopt relative tolerance on the unknowns");
+  b.number("ftol_rel", &O::ftol_rel, 1e-15, 1, "NLopt relative tolerance on the cost");
+  b.integer("max_evaluations", &O::max_evaluations, 0, 10000,
+            "cost evaluations per NLopt solve; 0 = 100 + 5 horizon with lbfgs, else "
+            "1000; mma, ccsaq, auglag: at most 20000 / horizon");
+  b.number("max_solve_time_s", &O::max_solve_time_s, 0, 60,
+           "wall-time budget per solve [s] (0 = none; > 0 makes runs timing-dependent)");
+  b.boolean("warm_start", &O::warm_start, "start from the shifted previous plan");
+  b.integer("gauss_newton_iterations", &O::gauss_newton_iterations, 0, 50,
+            "at most this many projected Gauss-Newton (Riccati, O(n)) steps on the "
+            "start plan before NLopt, fewer once converged (reduced unicycle without "
+            "state bounds; 0 = none)");
+  OptionDef feedforward =
+      unboundRow("feedforward", OptionKind::kChoice, "planned",
+                 "with the observer: planned (the MPC bounds the applied u_m - u_d over the "
+                 "horizon, the estimate propagated forward) or post (paper Remark 4: "
+                 "subtracted after the solve, then clipped)");
+  feedforward.choices = {"planned", "post"};
+  b.unbound(feedforward);
+  b.choice("integration", &O::integration,
+           {{"euler", Integration::kEuler}, {"exact_arc", Integration::kExactArc}},
+           "unicycle prediction: euler (eq. 1) or exact_arc");
+  return b;
+}
+
+OptionBindings<KanayamaGains> makeKanayamaBindings() {
+  using O = KanayamaGains;
+  OptionBindings<O> b("kanayama");
+  b.number("kx", &O::kx, 0, 1e4, "longitudinal gain [1/s]");
+  b.number("ky", &O::ky, 0, 1e4, "lateral gain [1/m^2]");
+  b.number("ktheta", &O::ktheta, 0, 1e4, "heading gain [1/m]");
+  return b;
+}
+
+OptionBindings<PoseEstimatorOptions> makeEstimatorBindings() {
+  using O = PoseEstimatorOptions;
+  OptionBindings<O> b("estimator");
+  OptionDef type = unboundRow("type", OptionKind::kChoice, "none",
+                              "pose filter before the controller and the observer: none or "
+                              "kalman (an extended Kalman filter on the unicycle, driven by the "
+                              "believed commands)");
+  type.choices = {"none", "kalman"};
+  b.unbound(type);
+  const bool exclusive = true;
+  b.number("position_std_m", &O::position_std_m, 0, 1,
+           "believed std. deviation of the measured x and y [m]", exclusive);
+  b.number("heading_std_rad", &O::heading_std_rad, 0, 1,
+           "believed std. deviation of the measured heading [rad]", exclusive);
+  b.number("process_position_std_m", &O::process_position_std_m, 0, 1,
+           "believed per-step std. deviation of unpredicted motion (slip, disturbance "
+           "estimate error) [m per step]",
+           exclusive);
+  b.number("process_heading_std_rad", &O::process_heading_std_rad, 0, 1,
+           "believed per-step std. deviation of unpredicted turning [rad per step]", exclusive);
+  return b;
+}
+
+// The observer's own model (model = own), read with its belief (setup/observer_config.cpp).
+void addObserverModelRows(OptionBindings<ObserverOptions>& b) {
+  OptionDef enabled = unboundRow("enabled", OptionKind::kBool, "false",
+                                 "estimate the disturbance and feed it forward (u = u_m - u_d)");
+  b.unbound(enabled);
+  OptionDef model = unboundRow("model", OptionKind::kChoice, "disturbance",
+                               "the observer's harmonic model: disturbance (copy the nominal "
+                               "blocks of [disturbance], never its plant-only terms) or own (the "
+                               "keys below)");
+  model.choices = {"disturbance", "own"};
+  b.unbound(model);
+  auto list = [&](const char* key, OptionKind kind, int cols, double lo, double hi,
+                  const char* help) {
+    OptionDef d = unboundRow(key, kind, "", help);
+    d.cols = cols;
+    d.optional = true;
+    d.min = lo;
+    d.max = hi;
+    b.unbound(d);
+  };
+  list("freq_radps", OptionKind::kVector, 0, 0, 1e4,
+       "model = own: frequency of each harmonic block [rad/s] (or give z)");
+  list("decay_per_s", OptionKind::kVector, 0, 0, 1e4,
+       "model = own: envelope decay rate per block [1/s] (empty: 0)");
+  list("z", OptionKind::kMatrix, 2, -10, 10,
+       "model = own: the 2x2 transitions Z_i stacked (2N x 2), instead of freq_radps");
+  list("m", OptionKind::kMatrix, 2, -1e3, 1e3,
+       "model = own: output rows M_i, one per block (empty: [1 0])");
+  OptionDef channel = unboundRow("channel", OptionKind::kChoice, "velocity",
+                                 "model = own: where the observer believes d enters (see "
+                                 "[disturbance] channel)");
+  channel.choices = {"velocity", "error_state"};
+  b.unbound(channel);
+  OptionDef b_u = unboundRow("b_u", OptionKind::kVector, "[1 1]",
+                             "model = own: the believed velocity-channel direction B_u");
+  b_u.rows = 2;
+  b_u.min = -10;
+  b_u.max = 10;
+  b.unbound(b_u);
+  OptionDef innovation = unboundRow(
+      "innovation", OptionKind::kChoice, "auto",
+      "one-step model of the innovation: pose (eq. 1, exact for the velocity channel), polar "
+      "(the paper's eq. 12, target motion ignored) or auto (polar for an error-state "
+      "disturbance, else pose)");
+  innovation.choices = {"auto", "pose", "polar"};
+  b.unbound(innovation);
+}
+
+OptionBindings<ObserverOptions> makeObserverBindings() {
+  using O = ObserverOptions;
+  OptionBindings<O> b("observer");
+  addObserverModelRows(b);
+  b.choice("gain", &O::gain, {{"kalman", O::Gain::kKalman}, {"fixed", O::Gain::kFixed}},
+           "kalman: time-varying Riccati gain; fixed: pole placement (constant H)");
+  b.number("process_std", &O::process_std, 0, 10,
+           "per-step random walk of each harmonic state [m/s per step in the velocity "
+           "channel]: larger follows model errors faster, passes more noise");
+  b.number("measurement_std", &O::measurement_std, 1e-9, 10,
+           "std. deviation of the one-step prediction error [m, rad]: about sqrt(2) "
+           "x the pose noise, at least the unmodelled motion per step");
+  b.number("initial_std", &O::initial_std, 1e-9, 1e3, "prior std. deviation of every state");
+  b.number("pole_radius", &O::pole_radius, 0, 1, "fixed gain: radius of the placed poles", true);
+  OptionDef min_abs_cos =
+      unboundRow("min_abs_cos", OptionKind::kDouble, "0.2",
+                 "polar feed-forward: below this |cos(alpha)| the e-channel term is dropped");
+  min_abs_cos.min = 0;
+  min_abs_cos.max = 1;
+  min_abs_cos.min_exclusive = true;
+  b.unbound(min_abs_cos);
+  // What lets the observer cope with a disturbance its harmonic model does not describe.
+  b.boolean("bias_state", &O::bias_state,
+            "an integrating mode per channel: rejects biases and steps (kalman gain)");
+  b.number("bias_process_std", &O::bias_process_std, 0, 1,
+           "per-step random walk of the bias mode [m/s, rad/s per step]: how fast it "
+           "follows slow unmodelled terms");
+  b.boolean("adapt_frequency", &O::adapt_frequency,
+            "estimate the harmonic frequencies online (extended Kalman filter)");
+  OptionDef band =
+      unboundRow("frequency_band", OptionKind::kVector, "",
+                 "estimated frequencies stay within [lo hi] x nominal (must contain 1)");
+  band.rows = 2;
+  band.min = 0;
+  band.max = 10;
+  b.custom(
+      band,
+      [](const O& o) {
+        return formatOptionMatrix(Eigen::Vector2d(o.frequency_min_ratio, o.frequency_max_ratio),
+                                  true);
+      },
+      [](const Config& c, const OptionDef& d, O& o) {
+        const Eigen::VectorXd v = c.getVector(d.section, d.key);
+        o.frequency_min_ratio = v(0);
+        o.frequency_max_ratio = v(1);
+      });
+  b.number("frequency_process_std", &O::scale_process_std, 0, 0.1,
+           "per-step random walk of the common frequency scale [1/step]");
+  b.number("block_frequency_process_std", &O::block_process_std, 0, 0.1,
+           "per-step random walk of each block's own frequency correction [1/step] (0 = "
+           "common scale only)");
+  return b;
+}
+
+OptionBindings<DisturbanceOptions> makeDisturbanceBindings() {
+  using O = DisturbanceOptions;
+  OptionBindings<O> b("disturbance");
+  b.boolean("enabled", &O::enabled, "apply the multi-harmonic disturbance");
+  b.choice("channel", &O::channel,
+           {{"velocity", DisturbanceChannel::kVelocity},
+            {"error_state", DisturbanceChannel::kErrorState}},
+           "where d enters: velocity (applied (v, w) = u + B_u d) or error_state "
+           "(paper eq. 7: e and theta_e change by d; polar model)");
+  b.matrix("b_u", &O::B_u, -100, 100, "velocity channel input vector B_u");
+  b.boolean("allow_unstable", &O::allow_unstable,
+            "accept blocks with spectral radius > 1 (they grow without bound)");
+  b.number("pose_noise_xy_m", &O::pose_noise_xy_m, 0, 1,
+           "std. deviation of white noise on the measured x and y [m]");
+  b.number("pose_noise_theta_rad", &O::pose_noise_theta_rad, 0, 1,
+           "std. deviation of white noise on the measured heading [rad]");
+  return b;
+}
+
+// A list of any length, optional (empty by default).
+void optionalList(OptionBindings<UnmodeledDisturbance>& b, const char* key,
+                  Eigen::VectorXd UnmodeledDisturbance::*member, double lo, double hi,
+                  const char* help) {
+  OptionDef d = unboundRow(key, OptionKind::kVector, "", help);
+  d.optional = true;
+  d.min = lo;
+  d.max = hi;
+  b.custom(
+      d,
+      [member](const UnmodeledDisturbance& u) {
+        return (u.*member).size() == 0 ? std::string() : formatOptionMatrix(u.*member, true);
+      },
+      [member](const Config& c, const OptionDef& def, UnmodeledDisturbance& u) {
+        if (c.isSet(def.section, def.key)) u.*member = c.getVector(def.section, def.key);
+      });
+}
+
+// Plant-only terms: an observer with model = disturbance copies the blocks, never these.
+OptionBindings<UnmodeledDisturbance> makeUnmodeledDisturbanceBindings() {
+  using O = UnmodeledDisturbance;
+  OptionBindings<O> b("disturbance");
+  b.number("frequency_scale", &O::frequency_scale, 0, 10,
+           "plant only: multiplies the frequency of every oscillating block", true);
+  b.matrix("bias", &O::bias, -10, 10,
+           "plant only: constant added to the channel disturbance (v w) or (e theta_e)");
+  b.number("step_time_s", &O::step_time_s, 0, 1e6,
+           "plant only: time from which `step` is added [s]");
+  b.matrix("step", &O::step, -10, 10,
+           "plant only: step added to the channel disturbance from step_time_s on");
+  b.matrix("noise_std", &O::noise_std, 0, 10,
+           "plant only: std. deviation of band-limited noise on the channel disturbance");
+  b.number("noise_bandwidth_hz", &O::noise_bandwidth_hz, 0, 1000,
+           "plant only: corner of the first-order low-pass that shapes the noise [Hz]", true);
+  optionalList(b, "unmodeled_freq_radps", &O::unmodeled_freq_radps, 0, 1e4,
+               "plant only: frequencies of extra sinusoids added to d [rad/s]");
+  optionalList(b, "unmodeled_amplitude", &O::unmodeled_amplitude, -10, 10,
+               "plant only: amplitudes of those sinusoids, one per frequency");
+  return b;
+}
+
+}  // namespace
+
+std::string formatOptionNumber(double value) {
+  // The shortest fixed and the shortest exponent form that read back to `value`; the shorter
+  // wins, the fixed one on a tie ("0.05", "60", "1e-3", "2e-4").
+  char text[400];
+  std::string fixed;
+  for (int digits = 0; digits <= 340 && fixed.empty(); ++digits) {
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+    if (std::strtod(text, nullptr) == value) fixed = text;
+  }
+  std::string exponent;
+  for (int digits = 0; digits <= 17 && exponent.empty(); ++digits) {
+    std::snprintf(text, sizeof text, "%.*e", digits, value);
+    if (std::strtod(text, nullptr) == value) exponent = text;
+  }
+  // "1e-03" -> "1e-3", "6e+01" -> "6e1".
+  const auto e = exponent.find('e');
+  std::string power = exponent.substr(e + 1);
+  const bool negative = power[0] == '-';
+  power.erase(0, 1);
+  power.erase(0, std::min(power.find_first_not_of('0'), power.size() - 1));
+  exponent = exponent.substr(0, e + 1) + (negative ? "-" : "") + power;
+  if (fixed.empty() || exponent.size() < fixed.size()) return exponent;
+  return fixed;
+}
+
+std::string formatOptionMatrix(const Eigen::MatrixXd& value, bool vector) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < value.rows(); ++i) {
+    for (Eigen::Index j = 0; j < value.cols(); ++j) {
+      if (i > 0 || j > 0) s += (j == 0 && !vector) ? "; " : " ";
+      s += formatOptionNumber(value(i, j));
+    }
+  }
+  return s + "]";
+}
+
+const OptionBindings<MpcOptions>& mpcBindings() {
+  static const OptionBindings<MpcOptions> kBindings = makeMpcBindings();
+  return kBindings;
+}
+
+const OptionBindings<KanayamaGains>& kanayamaBindings() {
+  static const OptionBindings<KanayamaGains> kBindings = makeKanayamaBindings();
+  return kBindings;
+}
+
+const OptionBindings<PoseEstimatorOptions>& estimatorBindings() {
+  static const OptionBindings<PoseEstimatorOptions> kBindings = makeEstimatorBindings();
+  return kBindings;
+}
+
+const OptionBindings<ObserverOptions>& observerBindings() {
+  static const OptionBindings<ObserverOptions> kBindings = makeObserverBindings();
+  return kBindings;
+}
+
+const OptionBindings<DisturbanceOptions>& disturbanceBindings() {
+  static const OptionBindings<DisturbanceOptions> kBindings = makeDisturbanceBindings();
+  return kBindings;
+}
+
+const OptionBindings<UnmodeledDisturbance>& unmodeledDisturbanceBindings() {
+  static const OptionBindings<UnmodeledDisturbance> kBindings = makeUnmodeledDisturbanceBindings();
+  return kBindings;
+}
+
+}  // namespace agtrack

@@ -1,0 +1,28 @@
+#pragma once
+// The option rows bound to options structs (option_binding.hpp): one list per struct, used by
+// the registry (options_table.cpp) and by the readers of the setup and scenario layers.
+
+#include "agtrack/control/kanayama.hpp"
+#include "agtrack/control/pose_estimator.hpp"
+#include "agtrack/disturbance/plant_disturbance.hpp"
+#include "agtrack/mpc/options.hpp"
+#include "agtrack/observer/harmonic_observer.hpp"
+#include "io/option_binding.hpp"
+
+namespace agtrack {
+
+/// [mpc]; unbound: preview, u_min, u_max (default: the robot's limits), feedforward.
+const OptionBindings<MpcOptions>& mpcBindings();
+/// [kanayama].
+const OptionBindings<KanayamaGains>& kanayamaBindings();
+/// [estimator]; unbound: type.
+const OptionBindings<PoseEstimatorOptions>& estimatorBindings();
+/// [observer]: the observer's own settings; unbound: enabled, its model (model, freq_radps,
+/// decay_per_s, z, m, channel, b_u), innovation, min_abs_cos.
+const OptionBindings<ObserverOptions>& observerBindings();
+/// [disturbance] before the harmonic blocks: the plant's channel and pose noise.
+const OptionBindings<DisturbanceOptions>& disturbanceBindings();
+/// [disturbance] after the harmonic blocks: the plant-only terms.
+const OptionBindings<UnmodeledDisturbance>& unmodeledDisturbanceBindings();
+
+}  // namespace agtrack
