@@ -269,8 +269,10 @@ std::string number(double x) {
 std::vector<std::string> toldBelief(const Config& world, const StudyController& k) {
   std::vector<std::string> told = k.belief;
   if (k.tell_actuator) {
-    told.push_back("controller.assumed_lag_tau_s=" + number(world.getDouble("robot", "lag_tau_s")));
-    told.push_back("controller.assumed_delay_s=" + number(world.getDouble("robot", "delay_s")));
+    PlantOptions robot;
+    robotBindings().read(world, robot);
+    told.push_back("controller.assumed_lag_tau_s=" + number(robot.lag_tau_s));
+    told.push_back("controller.assumed_delay_s=" + number(robot.delay_s));
   }
   if (k.tell_pose_noise) {
     DisturbanceOptions truth;

@@ -24,6 +24,41 @@ OptionDef unboundRow(const char* key, OptionKind kind, const char* def, const ch
   return d;
 }
 
+OptionBindings<PlantOptions> makeRobotBindings() {
+  using O = PlantOptions;
+  OptionBindings<O> b("robot");
+  auto start = [&](const char* key, const char* def, const char* help, double limit) {
+    OptionDef d = unboundRow(key, OptionKind::kDouble, def, help);
+    d.min = -limit;
+    d.max = limit;
+    b.unbound(d);
+  };
+  start("x0", "0.4", "initial x [m]", kMaxCoord);
+  start("y0", "0.1", "initial y [m]", kMaxCoord);
+  start("theta0_deg", "0", "initial heading [deg]", 360);
+  b.number("v_max", &O::v_max, 1e-3, 100, "linear speed limit |v| [m/s] (QBot 2: 0.7)");
+  b.number("w_max", &O::w_max, 1e-3, 100, "turn rate limit |w| [rad/s] (QBot 2: pi)");
+  OptionDef a_max =
+      unboundRow("a_max", OptionKind::kDouble, "1.0",
+                 "acceleration the robot can follow [m/s^2] (reference feasibility check)");
+  a_max.min = 1e-3;
+  a_max.max = 1000;
+  b.unbound(a_max);
+  b.number("delay_s", &O::delay_s, 0, 10,
+           "transport delay of velocity commands [s] (0.5 ms resolution)");
+  b.number("lag_tau_s", &O::lag_tau_s, 0, 10,
+           "time constant of the first-order velocity response [s] (0 = none)");
+  b.boolean("odometry_noise", &O::odometry_noise,
+            "random walk of the true pose away from odometry (wheel slip)");
+  b.number("noise_xy_std_m_per_sqrt_s", &O::xy_std_m_per_sqrt_s, 0, 10,
+           "position random-walk intensity, world x and y [m/sqrt(s)]");
+  b.number("noise_phi_std_rad_per_sqrt_s", &O::phi_std_rad_per_sqrt_s, 0, 10,
+           "heading random-walk intensity [rad/sqrt(s)]");
+  b.number("noise_xy_bias_mps", &O::xy_bias_mps, -10, 10, "position drift, world x and y [m/s]");
+  b.number("noise_phi_bias_radps", &O::phi_bias_radps, -10, 10, "heading drift [rad/s]");
+  return b;
+}
+
 OptionBindings<MpcOptions> makeMpcBindings() {
   using O = MpcOptions;
   OptionBindings<O> b("mpc");
@@ -335,6 +370,11 @@ std::string formatOptionMatrix(const Eigen::MatrixXd& value, bool vector) {
     }
   }
   return s + "]";
+}
+
+const OptionBindings<PlantOptions>& robotBindings() {
+  static const OptionBindings<PlantOptions> kBindings = makeRobotBindings();
+  return kBindings;
 }
 
 const OptionBindings<MpcOptions>& mpcBindings() {

@@ -5,12 +5,16 @@
 #include "agtrack/control/kanayama.hpp"
 #include "agtrack/control/pose_estimator.hpp"
 #include "agtrack/disturbance/plant_disturbance.hpp"
+#include "agtrack/model/plant_options.hpp"
 #include "agtrack/mpc/options.hpp"
 #include "agtrack/observer/harmonic_observer.hpp"
 #include "io/option_binding.hpp"
 
 namespace agtrack {
 
+/// [robot]: the plant's limits, actuators and odometry noise; unbound: x0, y0, theta0_deg (the
+/// start pose, read like the reference's), a_max (the reference's feasibility check).
+const OptionBindings<PlantOptions>& robotBindings();
 /// [mpc]; unbound: preview, u_min, u_max (default: the robot's limits), feedforward.
 const OptionBindings<MpcOptions>& mpcBindings();
 /// [kanayama].

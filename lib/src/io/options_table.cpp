@@ -71,32 +71,6 @@ void addSimulation(std::vector<OptionDef>& t) {
                       "seed of every random draw (noise); same seed, same output", 0, 2147483647));
 }
 
-void addRobot(std::vector<OptionDef>& t) {
-  t.push_back(number("robot", "x0", "0.4", "initial x [m]", -kMaxCoord, kMaxCoord));
-  t.push_back(number("robot", "y0", "0.1", "initial y [m]", -kMaxCoord, kMaxCoord));
-  t.push_back(number("robot", "theta0_deg", "0", "initial heading [deg]", -360, 360));
-  t.push_back(
-      number("robot", "v_max", "0.7", "linear speed limit |v| [m/s] (QBot 2: 0.7)", 1e-3, 100));
-  t.push_back(
-      number("robot", "w_max", "3.14159", "turn rate limit |w| [rad/s] (QBot 2: pi)", 1e-3, 100));
-  t.push_back(number("robot", "a_max", "1.0",
-                     "acceleration the robot can follow [m/s^2] (reference feasibility check)",
-                     1e-3, 1000));
-  t.push_back(number("robot", "delay_s", "0",
-                     "transport delay of velocity commands [s] (0.5 ms resolution)", 0, 10));
-  t.push_back(number("robot", "lag_tau_s", "0",
-                     "time constant of the first-order velocity response [s] (0 = none)", 0, 10));
-  t.push_back(boolean("robot", "odometry_noise", "false",
-                      "random walk of the true pose away from odometry (wheel slip)"));
-  t.push_back(number("robot", "noise_xy_std_m_per_sqrt_s", "0.002",
-                     "position random-walk intensity, world x and y [m/sqrt(s)]", 0, 10));
-  t.push_back(number("robot", "noise_phi_std_rad_per_sqrt_s", "0.002",
-                     "heading random-walk intensity [rad/sqrt(s)]", 0, 10));
-  t.push_back(
-      number("robot", "noise_xy_bias_mps", "0", "position drift, world x and y [m/s]", -10, 10));
-  t.push_back(number("robot", "noise_phi_bias_radps", "0", "heading drift [rad/s]", -10, 10));
-}
-
 void addRecordedReference(std::vector<OptionDef>& t) {
   OptionDef file = base("reference", "file", OptionKind::kString, "",
                         "recorded path (rawlog, text); relative to the config file's folder");
@@ -341,7 +315,7 @@ void addLive(std::vector<OptionDef>& t) {
 std::vector<OptionDef> buildOptionTable() {
   std::vector<OptionDef> t;
   addSimulation(t);
-  addRobot(t);
+  append(t, robotBindings());
   addReference(t);
   addUavMission(t);
   addUavAirframe(t);

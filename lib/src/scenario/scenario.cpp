@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/option_bindings.hpp"
+
 namespace agtrack {
 
 namespace {
@@ -92,20 +94,12 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
   s.loop.broadcast.extrapolate = c.getBool("reference", "extrapolate");
   PlantOptions& p = s.plant;
   p.initial_pose = startPose(c, "robot");
-  p.v_max = c.getDouble("robot", "v_max");
-  p.w_max = c.getDouble("robot", "w_max");
-  p.delay_s = c.getDouble("robot", "delay_s");
+  robotBindings().read(c, p);
   // The simulator applies commands on its 0.5 ms substeps.
   if (std::abs(p.delay_s / 5e-4 - std::round(p.delay_s / 5e-4)) > 1e-6) {
     throw ConfigError(c.source() + " [robot] delay_s = " + std::to_string(p.delay_s) +
                       ": must be a multiple of the simulator's 0.5 ms substep");
   }
-  p.lag_tau_s = c.getDouble("robot", "lag_tau_s");
-  p.odometry_noise = c.getBool("robot", "odometry_noise");
-  p.xy_std_m_per_sqrt_s = c.getDouble("robot", "noise_xy_std_m_per_sqrt_s");
-  p.phi_std_rad_per_sqrt_s = c.getDouble("robot", "noise_phi_std_rad_per_sqrt_s");
-  p.xy_bias_mps = c.getDouble("robot", "noise_xy_bias_mps");
-  p.phi_bias_radps = c.getDouble("robot", "noise_phi_bias_radps");
   p.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
   s.loop.disturbance = disturbanceFromConfig(c, s.loop.period_s);
   s.reference = buildReference(c, s.warnings, load_progress);

@@ -9,7 +9,9 @@ namespace {
 
 Eigen::Vector2d limitsOr(const Config& c, const char* key, double sign) {
   if (c.isSet("mpc", key)) return c.getVector("mpc", key);
-  return sign * Eigen::Vector2d(c.getDouble("robot", "v_max"), c.getDouble("robot", "w_max"));
+  PlantOptions robot;  // the robot's limits only
+  robotBindings().readOnly(c, {"v_max", "w_max"}, robot);
+  return sign * Eigen::Vector2d(robot.v_max, robot.w_max);
 }
 
 }  // namespace

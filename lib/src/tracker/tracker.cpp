@@ -6,6 +6,7 @@
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/setup/controller_setup.hpp"
+#include "io/option_bindings.hpp"
 
 namespace agtrack {
 
@@ -86,8 +87,10 @@ bool finite(const ReferenceSample& s) {
 TrackerSettings settingsFromConfig(const Config& c) {
   TrackerSettings s;
   s.period_s = c.getDouble("simulation", "period_s");
-  s.v_max = c.getDouble("robot", "v_max");
-  s.w_max = c.getDouble("robot", "w_max");
+  PlantOptions robot;  // the robot's limits only
+  robotBindings().readOnly(c, {"v_max", "w_max"}, robot);
+  s.v_max = robot.v_max;
+  s.w_max = robot.w_max;
   return s;
 }
 

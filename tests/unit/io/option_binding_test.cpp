@@ -28,6 +28,7 @@ Keys readFromEmpty(const OptionBindings<S>& bindings) {
 }
 
 TEST(OptionBinding, DefaultStructsAreWhatAnEmptyConfigReadsTo) {
+  EXPECT_EQ(readFromEmpty(robotBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(mpcBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(kanayamaBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(estimatorBindings()), Keys{});
@@ -124,6 +125,7 @@ TEST(OptionBinding, NoReaderNamesABoundOption) {
   // key again would be a second declaration of its type and meaning.
   const auto files = librarySources();
   ASSERT_GT(files.size(), 100u);
+  expectNamedOnlyByItsBinding(robotBindings(), files);
   expectNamedOnlyByItsBinding(mpcBindings(), files);
   expectNamedOnlyByItsBinding(kanayamaBindings(), files);
   expectNamedOnlyByItsBinding(estimatorBindings(), files);

@@ -92,6 +92,8 @@ TEST(DiffDrivePlant, NoiseIsSeededAndScalesWithSqrtTime) {
 TEST(DiffDrivePlant, OdometryStaysCleanWhileTheTruePoseSlips) {
   PlantOptions o;
   o.odometry_noise = true;
+  o.xy_std_m_per_sqrt_s = 0.0;  // a pure drift: the true pose is known exactly
+  o.phi_std_rad_per_sqrt_s = 0.0;
   o.xy_bias_mps = 0.1;
   DiffDrivePlant plant(o, 0.02);
   for (int k = 0; k < 50; ++k) plant.step({0.0, 0.0});
