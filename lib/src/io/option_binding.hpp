@@ -22,6 +22,22 @@ std::string formatOptionNumber(double value);
 /// "[a b c]" (a vector) or "[a b; c d]" (a matrix) of formatOptionNumber entries.
 std::string formatOptionMatrix(const Eigen::MatrixXd& value, bool vector);
 
+/// Largest coordinate an option accepts [m]: 10,000 km covers UTM coordinates (recorded paths
+/// have the same bound, path_loader).
+inline constexpr double kMaxOptionCoordinate = 1e7;
+
+/// A registry row without range ("" section: set by the OptionBindings it goes into).
+inline OptionDef optionRow(const std::string& section, const char* key, OptionKind kind,
+                           const char* default_value, const char* help) {
+  OptionDef d;
+  d.section = section;
+  d.key = key;
+  d.kind = kind;
+  d.default_value = default_value;
+  d.help = help;
+  return d;
+}
+
 template <class S>
 class OptionBindings {
  public:
@@ -182,12 +198,7 @@ class OptionBindings {
   };
 
   OptionDef row(const char* key, OptionKind kind, const char* help) const {
-    OptionDef d;
-    d.section = section_;
-    d.key = key;
-    d.kind = kind;
-    d.help = help;
-    return d;
+    return optionRow(section_, key, kind, "", help);
   }
 
   OptionBindings& add(OptionDef d, Formatter format, Reader read) {

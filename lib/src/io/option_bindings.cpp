@@ -11,17 +11,15 @@ namespace agtrack {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-// Positions: 10,000 km covers UTM coordinates (the registry's bound, options_table.cpp).
-constexpr double kMaxCoord = 1e7;
-
 OptionDef unboundRow(const char* key, OptionKind kind, const char* def, const char* help) {
-  OptionDef d;
-  d.key = key;
-  d.kind = kind;
-  d.default_value = def;
-  d.help = help;
-  return d;
+  return optionRow("", key, kind, def, help);
+}
+
+// The bindings `Make` builds, built once.
+template <class S, OptionBindings<S> (*Make)()>
+const OptionBindings<S>& once() {
+  static const OptionBindings<S> kBindings = Make();
+  return kBindings;
 }
 
 OptionBindings<PlantOptions> makeRobotBindings() {
@@ -33,8 +31,8 @@ OptionBindings<PlantOptions> makeRobotBindings() {
     d.max = limit;
     b.unbound(d);
   };
-  start("x0", "0.4", "initial x [m]", kMaxCoord);
-  start("y0", "0.1", "initial y [m]", kMaxCoord);
+  start("x0", "0.4", "initial x [m]", kMaxOptionCoordinate);
+  start("y0", "0.1", "initial y [m]", kMaxOptionCoordinate);
   start("theta0_deg", "0", "initial heading [deg]", 360);
   b.number("v_max", &O::v_max, 1e-3, 100, "linear speed limit |v| [m/s] (QBot 2: 0.7)");
   b.number("w_max", &O::w_max, 1e-3, 100, "turn rate limit |w| [rad/s] (QBot 2: pi)");
@@ -94,8 +92,10 @@ OptionBindings<MpcOptions> makeMpcBindings() {
   b.matrix("c_min", &O::c_min, -100, 100, "relaxing-factor gain c_min (< 0, eq. 23)");
   b.matrix("c_max", &O::c_max, -100, 100, "relaxing-factor gain c_max (> 0, eq. 23)");
   b.boolean("state_bounds", &O::state_bounds, "bound the predicted error state");
-  b.matrix("p_min", &O::p_min, -kMaxCoord, kMaxCoord, "lower state bound (with state_bounds)");
-  b.matrix("p_max", &O::p_max, -kMaxCoord, kMaxCoord, "upper state bound (with state_bounds)");
+  b.matrix("p_min", &O::p_min, -kMaxOptionCoordinate, kMaxOptionCoordinate,
+           "lower state bound (with state_bounds)");
+  b.matrix("p_max", &O::p_max, -kMaxOptionCoordinate, kMaxOptionCoordinate,
+           "upper state bound (with state_bounds)");
   b.choice("formulation", &O::formulation,
            {{"reduced", MpcFormulation::kReduced}, {"literal", MpcFormulation::kLiteral}},
            "reduced (u_m unknowns, gamma eliminated) or literal (du and gamma, eqs. "
@@ -373,38 +373,29 @@ std::string formatOptionMatrix(const Eigen::MatrixXd& value, bool vector) {
 }
 
 const OptionBindings<PlantOptions>& robotBindings() {
-  static const OptionBindings<PlantOptions> kBindings = makeRobotBindings();
-  return kBindings;
+  return once<PlantOptions, makeRobotBindings>();
 }
 
-const OptionBindings<MpcOptions>& mpcBindings() {
-  static const OptionBindings<MpcOptions> kBindings = makeMpcBindings();
-  return kBindings;
-}
+const OptionBindings<MpcOptions>& mpcBindings() { return once<MpcOptions, makeMpcBindings>(); }
 
 const OptionBindings<KanayamaGains>& kanayamaBindings() {
-  static const OptionBindings<KanayamaGains> kBindings = makeKanayamaBindings();
-  return kBindings;
+  return once<KanayamaGains, makeKanayamaBindings>();
 }
 
 const OptionBindings<PoseEstimatorOptions>& estimatorBindings() {
-  static const OptionBindings<PoseEstimatorOptions> kBindings = makeEstimatorBindings();
-  return kBindings;
+  return once<PoseEstimatorOptions, makeEstimatorBindings>();
 }
 
 const OptionBindings<ObserverOptions>& observerBindings() {
-  static const OptionBindings<ObserverOptions> kBindings = makeObserverBindings();
-  return kBindings;
+  return once<ObserverOptions, makeObserverBindings>();
 }
 
 const OptionBindings<DisturbanceOptions>& disturbanceBindings() {
-  static const OptionBindings<DisturbanceOptions> kBindings = makeDisturbanceBindings();
-  return kBindings;
+  return once<DisturbanceOptions, makeDisturbanceBindings>();
 }
 
 const OptionBindings<UnmodeledDisturbance>& unmodeledDisturbanceBindings() {
-  static const OptionBindings<UnmodeledDisturbance> kBindings = makeUnmodeledDisturbanceBindings();
-  return kBindings;
+  return once<UnmodeledDisturbance, makeUnmodeledDisturbanceBindings>();
 }
 
 }  // namespace agtrack

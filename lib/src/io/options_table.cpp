@@ -10,8 +10,6 @@ namespace agtrack {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Positions: 10,000 km covers UTM coordinates; recorded paths have the same bound (path_loader).
-constexpr double kMaxCoord = 1e7;
 
 // The rows of the options bound to a struct (io/option_bindings.cpp), defaults from the struct.
 template <class S>
@@ -20,13 +18,7 @@ void append(std::vector<OptionDef>& t, const OptionBindings<S>& bindings) {
 }
 
 OptionDef base(const char* s, const char* k, OptionKind kind, const char* def, const char* help) {
-  OptionDef d;
-  d.section = s;
-  d.key = k;
-  d.kind = kind;
-  d.default_value = def;
-  d.help = help;
-  return d;
+  return optionRow(s, k, kind, def, help);
 }
 
 OptionDef number(const char* s, const char* k, const char* def, const char* help, double lo = -kInf,
@@ -117,10 +109,10 @@ void addReference(std::vector<OptionDef>& t) {
   t.push_back(choice("reference", "type", "circle",
                      "trajectory generator, or a recorded path (rawlog, text)",
                      {"circle", "lemniscate", "line", "s_curve", "rawlog", "text", "quadrotor"}));
-  t.push_back(
-      number("reference", "x0", "0", "start x [m] (circle, line, s_curve)", -kMaxCoord, kMaxCoord));
-  t.push_back(
-      number("reference", "y0", "0", "start y [m] (circle, line, s_curve)", -kMaxCoord, kMaxCoord));
+  t.push_back(number("reference", "x0", "0", "start x [m] (circle, line, s_curve)",
+                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
+  t.push_back(number("reference", "y0", "0", "start y [m] (circle, line, s_curve)",
+                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
   t.push_back(number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)",
                      -360, 360));
   t.push_back(
@@ -132,10 +124,10 @@ void addReference(std::vector<OptionDef>& t) {
       number("reference", "lemniscate_period_s", "60", "time for one figure-8 [s]", 0.1, 1e6));
   t.push_back(number("reference", "lemniscate_rotation_deg", "0", "rotation of the figure-8 [deg]",
                      -360, 360));
-  t.push_back(number("reference", "lemniscate_center_x", "0", "figure-8 centre x [m]", -kMaxCoord,
-                     kMaxCoord));
-  t.push_back(number("reference", "lemniscate_center_y", "0", "figure-8 centre y [m]", -kMaxCoord,
-                     kMaxCoord));
+  t.push_back(number("reference", "lemniscate_center_x", "0", "figure-8 centre x [m]",
+                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
+  t.push_back(number("reference", "lemniscate_center_y", "0", "figure-8 centre y [m]",
+                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
   t.push_back(
       number("reference", "s_curve_dv", "0.05", "speed oscillation amplitude [m/s]", 0, 100));
   t.push_back(number("reference", "s_curve_speed_period_s", "20", "speed oscillation period [s]",
@@ -212,10 +204,10 @@ void addUavMission(std::vector<OptionDef>& t) {
   t.push_back(number("uav", "altitude_m", "1.5", "flight altitude [m]", 1e-2, 1000));
   t.push_back(number("uav", "climb_rate_mps", "0.5", "take-off climb speed [m/s]", 1e-2, 100));
   t.push_back(number("uav", "hover_s", "3", "hover at altitude before the pattern [s]", 0, 1e5));
-  t.push_back(
-      number("uav", "center_x", "0", "circle / figure-8 centre x [m]", -kMaxCoord, kMaxCoord));
-  t.push_back(
-      number("uav", "center_y", "0.8", "circle / figure-8 centre y [m]", -kMaxCoord, kMaxCoord));
+  t.push_back(number("uav", "center_x", "0", "circle / figure-8 centre x [m]",
+                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
+  t.push_back(number("uav", "center_y", "0.8", "circle / figure-8 centre y [m]",
+                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
   t.push_back(number("uav", "radius_m", "0.8", "circle radius [m]", 1e-2, 1e6));
   t.push_back(
       number("uav", "speed_mps", "0.3", "circle speed / waypoint cruise speed [m/s]", 1e-2, 100));
@@ -226,8 +218,8 @@ void addUavMission(std::vector<OptionDef>& t) {
   t.push_back(number("uav", "period_s", "30", "figure-8 period [s]", 0.1, 1e6));
   OptionDef wp = mat("uav", "waypoints", "[1 0 1.5; 1 1 1.5; 0 1 1.5; 0 0 1.5]",
                      "waypoints, one row x y z [m] each", 0, 3);
-  wp.min = -kMaxCoord;
-  wp.max = kMaxCoord;
+  wp.min = -kMaxOptionCoordinate;
+  wp.max = kMaxOptionCoordinate;
   t.push_back(wp);
   t.push_back(number("uav", "dwell_s", "0", "hover at each waypoint [s]", 0, 1e5));
 }
