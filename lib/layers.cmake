@@ -3,7 +3,7 @@
 # Each layer's public headers are linked into build/lib/layers/<layer>/agtrack/... and that tree
 # is the layer's PUBLIC include directory. A layer thus sees its own headers and those of the
 # layers it links (transitively), never one above it: `#include "agtrack/sim/scenario.hpp"` in
-# the core fails with "No such file or directory". Sources see lib/src for the private headers
+# the model layer fails with "No such file or directory" (clang: "file not found"). Sources see lib/src for the private headers
 # of their own and lower layers.
 
 set(agtrack_include_root ${CMAKE_CURRENT_SOURCE_DIR}/include/agtrack)

@@ -92,7 +92,7 @@ class OptionBindings {
           for (const auto& [name, value] : names) {
             if (value == s.*member) return name;
           }
-          return std::string();  // a value without a name: the registry test fails on ""
+          return std::string();  // no name: "" fails OptionTable.EveryDefaultIsInItsRange
         },
         [member, names](const Config& c, const OptionDef& def, S& s) {
           const std::string text = c.getString(def.section, def.key);
@@ -124,11 +124,7 @@ class OptionBindings {
 
   /// A row whose value is no member of S (read where it is used); declared here so that the
   /// section keeps one list in the registry's order.
-  OptionBindings& unbound(OptionDef d) {
-    d.section = section_;
-    rows_.push_back({std::move(d), nullptr, nullptr});
-    return *this;
-  }
+  OptionBindings& unbound(OptionDef d) { return custom(std::move(d), nullptr, nullptr); }
 
   /// A row with its own formatter (the default) and reader, e.g. two members in one vector.
   OptionBindings& custom(OptionDef d, Formatter format, Reader read) {

@@ -1,10 +1,8 @@
 #include "io/option_bindings.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <string>
 
 namespace agtrack {

@@ -3,6 +3,8 @@
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <cstring>
+
 #include "agtrack/io/path_loader.hpp"
 #include "allocation_cap.hpp"
 #include "checked_rawlog_stream.hpp"

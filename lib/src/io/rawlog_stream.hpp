@@ -3,7 +3,6 @@
 
 #include <mrpt/serialization/CSerializable.h>
 
-#include <cstring>
 #include <functional>
 #include <string>
 

@@ -9,12 +9,16 @@ namespace {
 
 Eigen::Vector2d limitsOr(const Config& c, const char* key, double sign) {
   if (c.isSet("mpc", key)) return c.getVector("mpc", key);
-  PlantOptions robot;  // the robot's limits only
-  robotBindings().readOnly(c, {"v_max", "w_max"}, robot);
-  return sign * Eigen::Vector2d(robot.v_max, robot.w_max);
+  return sign * robotLimitsFromConfig(c);
 }
 
 }  // namespace
+
+Eigen::Vector2d robotLimitsFromConfig(const Config& c) {
+  PlantOptions robot;  // the robot's limits only
+  robotBindings().readOnly(c, {"v_max", "w_max"}, robot);
+  return {robot.v_max, robot.w_max};
+}
 
 MpcOptions mpcOptionsFromConfig(const Config& c) {
   MpcOptions o;

@@ -98,10 +98,12 @@ ObserverBelief observerBeliefFromConfig(const Config& c) {
   const double T = c.getDouble("simulation", "period_s");
   if (c.getString("observer", "model") == "disturbance") {
     b.blocks = disturbanceBlocksFromConfig(c, T);
-    DisturbanceOptions nominal;  // its channel and direction only, never the plant-only terms
-    disturbanceBindings().readOnly(c, {"channel", "b_u"}, nominal);
+    // Its channel, direction and stability rule only, never the plant-only terms.
+    DisturbanceOptions nominal;
+    disturbanceBindings().readOnly(c, {"channel", "b_u", "allow_unstable"}, nominal);
     b.channel = nominal.channel;
     b.direction = nominal.B_u;
+    b.allow_unstable = nominal.allow_unstable;
   } else {
     b.own = true;
     b.blocks = ownBlocks(c, T);
@@ -124,9 +126,7 @@ std::optional<HarmonicObserver> observerFromConfig(const Config& c, const Observ
                                           "[observer] model = own"));
   }
   try {
-    DisturbanceOptions nominal;  // with model = disturbance, whether its blocks may grow
-    if (!belief.own) disturbanceBindings().readOnly(c, {"allow_unstable"}, nominal);
-    const Exosystem model(belief.blocks, nominal.allow_unstable);
+    const Exosystem model(belief.blocks, belief.allow_unstable);
     checkObservable(model, c.getDouble("simulation", "period_s"));  // messages in rad/s
     return HarmonicObserver(model, output_dim, observerOptionsFromConfig(c, belief.direction));
   } catch (const std::invalid_argument& e) {

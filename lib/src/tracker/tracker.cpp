@@ -6,7 +6,6 @@
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/setup/controller_setup.hpp"
-#include "io/option_bindings.hpp"
 
 namespace agtrack {
 
@@ -87,10 +86,9 @@ bool finite(const ReferenceSample& s) {
 TrackerSettings settingsFromConfig(const Config& c) {
   TrackerSettings s;
   s.period_s = c.getDouble("simulation", "period_s");
-  PlantOptions robot;  // the robot's limits only
-  robotBindings().readOnly(c, {"v_max", "w_max"}, robot);
-  s.v_max = robot.v_max;
-  s.w_max = robot.w_max;
+  const Eigen::Vector2d limits = robotLimitsFromConfig(c);
+  s.v_max = limits(0);
+  s.w_max = limits(1);
   return s;
 }
 

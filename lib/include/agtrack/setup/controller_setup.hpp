@@ -26,12 +26,16 @@ struct ObserverBelief {
   std::vector<HarmonicBlock> blocks;
   DisturbanceChannel channel = DisturbanceChannel::kVelocity;
   Eigen::Vector2d direction{1.0, 1.0};  ///< B_u (velocity) or [1, 1] (error state)
+  bool allow_unstable = false;          ///< blocks with spectral radius > 1 accepted
 };
 /// [observer] model: its own blocks, channel and direction, or [disturbance]'s nominal ones.
 ObserverBelief observerBeliefFromConfig(const Config& config);
 /// The observer of [observer], or none when disabled. Throws ConfigError (e.g. unobservable).
 std::optional<HarmonicObserver> observerFromConfig(const Config& config,
                                                    const ObserverBelief& belief, int output_dim);
+
+/// The robot's speed limits (robot.v_max, robot.w_max), which the controller is told.
+Eigen::Vector2d robotLimitsFromConfig(const Config& config);
 
 /// [mpc] as MpcOptions (u bounds default to the robot limits); validated.
 MpcOptions mpcOptionsFromConfig(const Config& config);
