@@ -1,5 +1,6 @@
 #include "bad_input_runner.hpp"
 
+#include <malloc.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/time.h>
@@ -7,10 +8,15 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "agtrack/cli/app.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define AGTRACK_TEST_ASAN 1
@@ -18,6 +24,10 @@
 #if __has_feature(address_sanitizer)
 #define AGTRACK_TEST_ASAN 1
 #endif
+#endif
+
+#ifdef AGTRACK_TEST_ASAN
+#include <sanitizer/lsan_interface.h>
 #endif
 
 namespace agtrack::test {
@@ -30,10 +40,10 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// In the child: never returns.
-[[noreturn]] void execApp(const std::vector<std::string>& args, const fs::path& cwd,
-                          const fs::path& err_file, const ProcessLimits& limits) {
-  setpgid(0, 0);  // its own group, so a time-out kills any helper it started too
+// In the child, before it becomes agtrack: its own process group (so a time-out kills any
+// helper it started too), the working folder, stderr to `err_file`, the address-space limit.
+void prepareChild(const fs::path& cwd, const fs::path& err_file, const ProcessLimits& limits) {
+  setpgid(0, 0);
   if (chdir(cwd.c_str()) != 0) _exit(127);
   if (!freopen(err_file.c_str(), "w", stderr) || !freopen("/dev/null", "w", stdout)) _exit(127);
 #ifndef AGTRACK_TEST_ASAN
@@ -45,6 +55,10 @@ double now() {
 #else
   (void)limits;
 #endif
+}
+
+// In the child: never returns.
+[[noreturn]] void execApp(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   static std::string app = AGTRACK_APP_PATH;
   argv.push_back(app.data());
@@ -55,17 +69,41 @@ double now() {
   _exit(127);
 }
 
+// In the child: what app/main.cpp does, then the leak check the sanitizer would run at exit,
+// then _exit. The static destructors of the 170 shared libraries are skipped (a third of a
+// forked run's time); the sampled executable runs (bad_input_test.cpp) still run them.
+// Never returns.
+[[noreturn]] void runEngineMain(const std::vector<std::string>& args) {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  const int code = agtrack::runApp(args, std::cout, std::cerr);
+  std::cout.flush();
+  std::cerr.flush();
+#ifdef AGTRACK_TEST_ASAN
+  __lsan_do_leak_check();
+#endif
+  _exit(code);
+}
+
 }  // namespace
 
 AppProcess::AppProcess(const std::vector<std::string>& args, const fs::path& cwd,
-                       const ProcessLimits& limits)
+                       const ProcessLimits& limits, Launch launch)
     : limits_(limits) {
   static int counter = 0;
   err_file_ = cwd / (".stderr_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+  // Nothing buffered here may be written twice, by this process and by the child.
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
   start_ = now();
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
-  if (pid_ == 0) execApp(args, cwd, err_file_, limits);
+  if (pid_ == 0) {
+    prepareChild(cwd, err_file_, limits);
+    if (launch == Launch::kForkedLibrary) runEngineMain(args);
+    execApp(args);
+  }
 }
 
 AppProcess::~AppProcess() {
@@ -126,8 +164,8 @@ ProcessResult AppProcess::wait() {
 }
 
 ProcessResult runAppProcess(const std::vector<std::string>& args, const fs::path& cwd,
-                            const ProcessLimits& limits) {
-  AppProcess p(args, cwd, limits);
+                            const ProcessLimits& limits, Launch launch) {
+  AppProcess p(args, cwd, limits, launch);
   return p.wait();
 }
 

@@ -8,6 +8,13 @@
 
 namespace agtrack::test {
 
+/// How the child becomes agtrack. kExecutable execs the built executable, as a user starts it.
+/// kForkedLibrary runs the engine's main (agtrack::runApp) in a fork of this process, which
+/// has the libraries loaded already: the same code, limits and isolation (its own process,
+/// exit status, stderr and rlimits) without the 0.2 s of dynamic linking an exec costs. The
+/// corpus runs this way, and a sample of its cases is checked against the executable.
+enum class Launch { kExecutable, kForkedLibrary };
+
 struct ProcessLimits {
   double timeout_s = 10.0;
   long max_address_space_mb = 1024;  ///< RLIMIT_AS; ignored under AddressSanitizer (see .cpp)
@@ -26,7 +33,7 @@ struct ProcessResult {
 class AppProcess {
  public:
   AppProcess(const std::vector<std::string>& args, const std::filesystem::path& cwd,
-             const ProcessLimits& limits);
+             const ProcessLimits& limits, Launch launch = Launch::kExecutable);
   ~AppProcess();
   AppProcess(const AppProcess&) = delete;
   AppProcess& operator=(const AppProcess&) = delete;
@@ -48,7 +55,7 @@ class AppProcess {
 
 /// Starts and waits: the result of one whole run.
 ProcessResult runAppProcess(const std::vector<std::string>& args, const std::filesystem::path& cwd,
-                            const ProcessLimits& limits = {});
+                            const ProcessLimits& limits = {}, Launch launch = Launch::kExecutable);
 
 /// Every file named metrics.json below `dir` (a finished run's marker).
 std::vector<std::filesystem::path> finishedRunMarkers(const std::filesystem::path& dir);

@@ -197,7 +197,8 @@ class BadInput : public ::testing::TestWithParam<Case> {};
 TEST_P(BadInput, FailsCleanlyNamingTheCause) {
   const Case& c = GetParam();
   const fs::path scratch = freshScratch(c.name);
-  const ProcessResult r = runAppProcess(expandArgs(c.args, scratch), scratch);
+  const ProcessResult r =
+      runAppProcess(expandArgs(c.args, scratch), scratch, {}, Launch::kForkedLibrary);
   SCOPED_TRACE("cases.txt:" + std::to_string(c.line) + " " + c.name + ": " + c.args);
   EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
   for (const auto& token : c.tokens) {
@@ -205,6 +206,31 @@ TEST_P(BadInput, FailsCleanlyNamingTheCause) {
   }
   expectCleanFailure(r, scratch);
   fs::remove_all(scratch);
+}
+
+// The corpus runs in forks of this process (Launch::kForkedLibrary); the executable a user
+// starts must end every case the same way. One case in kSampleEvery, spread over the file, runs
+// both ways: the same exit code and the same stderr, byte for byte.
+TEST(BadInputExecutable, EndsTheSampledCasesAsTheForkedRunsDo) {
+  constexpr size_t kSampleEvery = 8;
+  const std::vector<Case> cases = loadCases();
+  size_t compared = 0;
+  for (size_t i = 0; i < cases.size(); i += kSampleEvery) {
+    const Case& c = cases[i];
+    SCOPED_TRACE("cases.txt:" + std::to_string(c.line) + " " + c.name);
+    ProcessResult runs[2];
+    for (const Launch launch : {Launch::kForkedLibrary, Launch::kExecutable}) {
+      const fs::path scratch = freshScratch(c.name);
+      runs[launch == Launch::kExecutable] =
+          runAppProcess(expandArgs(c.args, scratch), scratch, {}, launch);
+      fs::remove_all(scratch);
+    }
+    EXPECT_EQ(runs[1].exit_code, runs[0].exit_code);
+    EXPECT_EQ(runs[1].signal, runs[0].signal);
+    EXPECT_EQ(runs[1].err, runs[0].err);
+    ++compared;
+  }
+  EXPECT_GE(compared, cases.size() / kSampleEvery);
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(loadCases()),

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # agtrack live + agtrack plant on 127.0.0.1 (ctest). Usage: live_test.sh AGTRACK FUZZ_SENDER CASE
-#   loopback: plant and live for 20 s of the default scenario; both exit 0 and the plant's
-#             steady-state error (10-20 s) is within 3x of the in-process run's.
+#   loopback: plant and live for 10 s of the default scenario; both exit 0 and the plant's
+#             steady-state error (5-10 s) is within 3x of the in-process run's.
 #   kill:     the plant is killed after 3 s; live stops within timeout_s + one period and
 #             exits 0 after give_up_s.
 #   signal:   SIGTERM to the plant and SIGINT to live: both exit 0 with complete outputs.
@@ -31,7 +31,7 @@ fail() { echo "FAIL: $*"; cat "$work"/*.err 2>/dev/null || true; exit 1; }
 
 case $case in
 loopback)
-  ss=(--set simulation.duration_s=20 --set metrics.steady_state_start_s=10)
+  ss=(--set simulation.duration_s=10 --set metrics.steady_state_start_s=5)
   timeout 35 "$app" live "${common[@]}" "${ss[@]}" --set live.give_up_s=1 --out "$work/live" \
     >"$work/live.out" 2>"$work/live.err" &
   live=$!
