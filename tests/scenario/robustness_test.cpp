@@ -50,7 +50,8 @@ TEST(ControllerWall, ScrambledPlantTruthLeavesTheControllerUnchanged) {
   Config scrambled = belief;
   for (const char* truth :
        {"disturbance.enabled=false", "disturbance.channel=error_state", "disturbance.b_u=[3 -2]",
-        "disturbance.frequency_scale=0.5", "disturbance.bias=[1 -1]", "disturbance.z1=[0 -1; 1 0]",
+        "disturbance.frequency_scale=0.5", "disturbance.bias=[1 -1]",
+        "disturbance.z=[0 -1; 1 0; 0 -1; 1 0; 0 -1; 1 0; 0 -1; 1 0; 0 -1; 1 0; 0 -1; 1 0]",
         "disturbance.noise_std=[0.3 0.3]", "disturbance.unmodeled_freq_radps=[5]",
         "disturbance.unmodeled_amplitude=[0.4]", "disturbance.allow_unstable=true",
         "disturbance.pose_noise_xy_m=0.1", "robot.lag_tau_s=0.3", "robot.delay_s=0.2",

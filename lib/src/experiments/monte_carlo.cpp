@@ -6,6 +6,7 @@
 #include <random>
 
 #include "agtrack/model/types.hpp"
+#include "agtrack/setup/controller_setup.hpp"
 #include "agtrack/sim/batch.hpp"
 #include "report_table.hpp"
 
@@ -13,8 +14,8 @@ namespace agtrack {
 
 namespace {
 
-constexpr int kMaxBlocks = 12;        // disturbance.zeta0_1 .. zeta0_12
-constexpr int kMaxSeed = 2147483647;  // simulation.seed range
+constexpr int kMaxBlocks = kMaxHarmonics;  // rows of disturbance.zeta0
+constexpr int kMaxSeed = 2147483647;       // simulation.seed range
 
 struct RunDraws {
   double dx, dy, dtheta_deg;
@@ -44,20 +45,17 @@ RunDraws drawRun(const MonteCarloOptions& o, int i) {
 
 // Perturbed values are written round-trip exact, so a zero offset leaves a value bit-identical.
 void rotateDisturbancePhases(const Config& base, const RunDraws& d, Config& c) {
-  for (int b = 1; b <= kMaxBlocks; ++b) {
-    const std::string n = std::to_string(b);
-    Eigen::Vector2d z;
-    if (base.isSet("disturbance", "zeta0_" + n)) {
-      z = base.getVector("disturbance", "zeta0_" + n);
-    } else if (base.isSet("disturbance", "m" + n)) {
-      z = Eigen::Vector2d(0.05, 0.0);  // the documented default of a defined block
-    } else {
-      continue;
-    }
-    const double ca = std::cos(d.phase[b - 1]), sa = std::sin(d.phase[b - 1]);
-    c.set("disturbance.zeta0_" + n + "=[" + formatRoundTrip(ca * z(0) - sa * z(1)) + " " +
-          formatRoundTrip(sa * z(0) + ca * z(1)) + "]");
+  const std::vector<HarmonicBlock> blocks =
+      disturbanceBlocksFromConfig(base, base.getDouble("simulation", "period_s"));
+  if (blocks.empty()) return;
+  std::string rows;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const Eigen::Vector2d& z = blocks[b].zeta0;  // as given, or the default [0.05 0]
+    const double ca = std::cos(d.phase[b]), sa = std::sin(d.phase[b]);
+    rows += (b == 0 ? "" : "; ") + formatRoundTrip(ca * z(0) - sa * z(1)) + " " +
+            formatRoundTrip(sa * z(0) + ca * z(1));
   }
+  c.set("disturbance.zeta0=[" + rows + "]");
 }
 
 // Means and spreads of step counts are fractional: one decimal more than the count itself.

@@ -146,6 +146,32 @@ std::vector<std::string> allSections() {
   return out;
 }
 
+// Before 0.2 the blocks of [disturbance] were numbered keys (z1, m1, zeta0_1, freq_radps_1,
+// decay_per_s_1, ... up to 12); doc/migration.md shows the one-row-per-block form that replaced
+// them.
+std::string numberedBlockHint(const std::string& section, const std::string& key) {
+  if (section != "disturbance") return "";
+  for (const std::string stem : {"zeta0_", "freq_radps_", "decay_per_s_", "z", "m"}) {
+    if (key.compare(0, stem.size(), stem) != 0) continue;
+    const std::string n = key.substr(stem.size());
+    if (n.empty() || n.size() > 2 || n.find_first_not_of("0123456789") != std::string::npos) {
+      continue;
+    }
+    const int i = std::stoi(n);  // at most two digits
+    const std::string to = stem.back() == '_' ? stem.substr(0, stem.size() - 1) : stem;
+    std::string where = "row " + n + " of `" + to + "`";
+    if (to == "z") {
+      where = "rows " + std::to_string(2 * i - 1) + "-" + std::to_string(2 * i) +
+              " of `z` (the 2x2 blocks stacked)";
+    } else if (to == "freq_radps" || to == "decay_per_s") {
+      where = "entry " + n + " of `" + to + "`";
+    }
+    return ": the numbered block keys were replaced in 0.2; block " + n + " is " + where +
+           " (doc/migration.md)";
+  }
+  return "";
+}
+
 std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
   const std::string m = closestMatch(toLower(word), candidates);
   return m.empty() ? "" : " (did you mean '" + m + "'?)";
@@ -309,6 +335,7 @@ void Config::assign(const std::string& section, const std::string& key, const st
   const OptionDef* def = findOption(section, key);
   if (!def) {
     throw ConfigError(where + ": unknown key in section [" + section + "]" +
+                      numberedBlockHint(toLower(section), toLower(key)) +
                       suggestion(key, keysOf(toLower(section))));
   }
   validateValue(*def, value, where);

@@ -20,6 +20,37 @@ const OptionBindings<S>& once() {
   return kBindings;
 }
 
+// The harmonic blocks of a section, one row (or two, for Z_i) per block in each key: the
+// plant's nominal blocks in [disturbance] and the observer's own model in [observer]. Read by
+// setup/harmonic_blocks.cpp. `plant` adds the initial states zeta0 and makes m required.
+template <class S>
+void addHarmonicBlockRows(OptionBindings<S>& b, bool plant) {
+  const std::string when = plant ? "" : "model = own: ";
+  auto list = [&](const char* key, OptionKind kind, double lo, double hi, const std::string& help) {
+    OptionDef d = unboundRow(key, kind, "", "");
+    d.help = when + help;
+    d.cols = kind == OptionKind::kMatrix ? 2 : 0;
+    d.optional = true;
+    d.min = lo;
+    d.max = hi;
+    b.unbound(d);
+  };
+  list("freq_radps", OptionKind::kVector, 0, 1e4,
+       "frequency of each harmonic block [rad/s] (or give z)");
+  list("decay_per_s", OptionKind::kVector, 0, 1e3,
+       "envelope decay rate of each block [1/s], with freq_radps (empty: 0)");
+  list("z", OptionKind::kMatrix, -10, 10,
+       std::string("the 2x2 transitions Z_i stacked (2N x 2), instead of freq_radps") +
+           (plant ? " (eq. 14)" : ""));
+  list("m", OptionKind::kMatrix, -1e3, 1e3,
+       plant ? "output rows M_i (eq. 14), one per block (required with z or freq_radps)"
+             : "output rows M_i, one per block (empty: [1 0])");
+  if (plant) {
+    list("zeta0", OptionKind::kMatrix, -1e3, 1e3,
+         "initial states zeta_i(0), one row per block (empty: [0.05 0] each)");
+  }
+}
+
 OptionBindings<PlantOptions> makeRobotBindings() {
   using O = PlantOptions;
   OptionBindings<O> b("robot");
@@ -181,23 +212,7 @@ void addObserverModelRows(OptionBindings<ObserverOptions>& b) {
                                "keys below)");
   model.choices = {"disturbance", "own"};
   b.unbound(model);
-  auto list = [&](const char* key, OptionKind kind, int cols, double lo, double hi,
-                  const char* help) {
-    OptionDef d = unboundRow(key, kind, "", help);
-    d.cols = cols;
-    d.optional = true;
-    d.min = lo;
-    d.max = hi;
-    b.unbound(d);
-  };
-  list("freq_radps", OptionKind::kVector, 0, 0, 1e4,
-       "model = own: frequency of each harmonic block [rad/s] (or give z)");
-  list("decay_per_s", OptionKind::kVector, 0, 0, 1e4,
-       "model = own: envelope decay rate per block [1/s] (empty: 0)");
-  list("z", OptionKind::kMatrix, 2, -10, 10,
-       "model = own: the 2x2 transitions Z_i stacked (2N x 2), instead of freq_radps");
-  list("m", OptionKind::kMatrix, 2, -1e3, 1e3,
-       "model = own: output rows M_i, one per block (empty: [1 0])");
+  addHarmonicBlockRows(b, false);
   OptionDef channel = unboundRow("channel", OptionKind::kChoice, "velocity",
                                  "model = own: where the observer believes d enters (see "
                                  "[disturbance] channel)");
@@ -288,6 +303,7 @@ OptionBindings<DisturbanceOptions> makeDisturbanceBindings() {
            "std. deviation of white noise on the measured x and y [m]");
   b.number("pose_noise_theta_rad", &O::pose_noise_theta_rad, 0, 1,
            "std. deviation of white noise on the measured heading [rad]");
+  addHarmonicBlockRows(b, true);
   return b;
 }
 

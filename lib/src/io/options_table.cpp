@@ -156,44 +156,8 @@ OptionDef mat(const char* s, const char* k, const char* def, const char* help, i
   return d;
 }
 
-// `d` with every entry bounded to [lo, hi] (vectors and matrices).
-OptionDef bounded(OptionDef d, double lo, double hi) {
-  d.min = lo;
-  d.max = hi;
-  return d;
-}
-
-void addDisturbanceBlocks(std::vector<OptionDef>& t) {
-  for (int i = 1; i <= kMaxHarmonicBlocks; ++i) {
-    const std::string n = std::to_string(i);
-    auto key = [&](const char* stem) { return std::string(stem) + n; };
-    OptionDef z = bounded(mat("disturbance", "", "", "", 2, 2, true), -10, 10);
-    z.key = key("Z");
-    z.help = "block " + n + ": 2x2 transition Z_i (eq. 14); or give freq/decay instead";
-    OptionDef f = number("disturbance", "", "", "", 0, 1e4);
-    f.key = key("freq_radps_");
-    f.optional = true;
-    f.help = "block " + n + ": frequency [rad/s] (instead of Z_i)";
-    OptionDef dec = number("disturbance", "", "", "", 0, 1e3);
-    dec.key = key("decay_per_s_");
-    dec.optional = true;
-    dec.help = "block " + n + ": envelope decay rate [1/s] (with freq_radps_" + n + "; default 0)";
-    OptionDef m = bounded(vec("disturbance", "", "", "", 2, true), -1e3, 1e3);
-    m.key = key("M");
-    m.help = "block " + n + ": 1x2 output row M_i (eq. 14)";
-    OptionDef z0 = bounded(vec("disturbance", "", "", "", 2, true), -1e3, 1e3);
-    z0.key = key("zeta0_");
-    z0.help = "block " + n + ": initial state zeta_i(0) (default [0.05 0])";
-    for (OptionDef* d : {&z, &f, &dec, &m, &z0}) {
-      for (auto& ch : d->key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-      t.push_back(*d);
-    }
-  }
-}
-
 void addDisturbance(std::vector<OptionDef>& t) {
   append(t, disturbanceBindings());
-  addDisturbanceBlocks(t);
   append(t, unmodeledDisturbanceBindings());
 }
 

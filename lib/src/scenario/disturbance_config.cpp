@@ -30,7 +30,7 @@ DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
   if (d.enabled && d.blocks.empty()) {
     throw ConfigError(c.source() +
                       " [disturbance] enabled = true but no block is defined "
-                      "(z1/m1 or freq_radps_1/m1, ...)");
+                      "(freq_radps or z, with m)");
   }
   try {
     Exosystem check(d.blocks, d.allow_unstable);  // validates now, with the config's name

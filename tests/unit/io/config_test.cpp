@@ -206,7 +206,7 @@ TEST(DisturbanceConfig, PaperBlocksLoadFromTheDefault) {
 }
 
 TEST(DisturbanceConfig, FrequencyBlocksConvertWithThePeriod) {
-  const Config c = withDisturbance("freq_radps_1 = 1.0\ndecay_per_s_1 = 0.5\nm1 = [1 0]\n");
+  const Config c = withDisturbance("freq_radps = [1.0]\ndecay_per_s = [0.5]\nm = [1 0]\n");
   const DisturbanceOptions d = disturbanceFromConfig(c, 0.02);
   ASSERT_EQ(d.blocks.size(), 1u);
   EXPECT_NEAR(d.blocks[0].Z(1, 0), std::exp(-0.01) * std::sin(0.02), 1e-15);
@@ -214,26 +214,43 @@ TEST(DisturbanceConfig, FrequencyBlocksConvertWithThePeriod) {
 
 TEST(DisturbanceConfig, BadBlocksAreClearErrors) {
   expectConfigError(
-      [] { disturbanceFromConfig(withDisturbance("z1 = [1.01 0; 0 1.01]\nm1 = [1 0]\n"), 0.02); },
+      [] { disturbanceFromConfig(withDisturbance("z = [1.01 0; 0 1.01]\nm = [1 0]\n"), 0.02); },
       {"d.ini", "block 1", "spectral radius", "allow_unstable"});
-  expectConfigError([] { disturbanceFromConfig(withDisturbance("z1 = [1 0; 0 1]\n"), 0.02); },
-                    {"block 1", "m1 is missing"});
+  expectConfigError([] { disturbanceFromConfig(withDisturbance("z = [1 0; 0 1]\n"), 0.02); },
+                    {"d.ini [disturbance]", "m is missing"});
   expectConfigError(
       [] {
-        disturbanceFromConfig(withDisturbance("z1 = [1 0; 0 1]\nfreq_radps_1 = 1\nm1 = [1 1]\n"),
+        disturbanceFromConfig(withDisturbance("z = [1 0; 0 1]\nfreq_radps = [1]\nm = [1 1]\n"),
                               0.02);
       },
-      {"either z1 or freq_radps_1"});
+      {"either freq_radps or z"});
+  expectConfigError(
+      [] { disturbanceFromConfig(withDisturbance("z = [1 0; 0 1; 1 0]\nm = [1 1]\n"), 0.02); },
+      {"z has 3 rows", "stacked"});
+  expectConfigError(
+      [] { disturbanceFromConfig(withDisturbance("freq_radps = [1 2]\nm = [1 1]\n"), 0.02); },
+      {"m has 1 rows but the model has 2 blocks"});
+  expectConfigError(
+      [] {
+        disturbanceFromConfig(
+            withDisturbance("freq_radps = [1 2]\nm = [1 1; 1 0]\nzeta0 = [0 1; 1 0; 1 1]\n"), 0.02);
+      },
+      {"zeta0 has 3 rows but the model has 2 blocks"});
+  expectConfigError([] { disturbanceFromConfig(withDisturbance("m = [1 1]\n"), 0.02); },
+                    {"m is set but no block is"});
   expectConfigError([] { disturbanceFromConfig(withDisturbance(""), 0.02); },
                     {"no block is defined"});
-  expectConfigError([] { withDisturbance("z1 = [1 0 0; 0 1 0]\n"); },
-                    {"z1", "is 2x3, expected a 2x2"});
+  expectConfigError([] { withDisturbance("z = [1 0 0; 0 1 0]\n"); }, {"z", "2x3", "x2"});
+  // The numbered keys before 0.2 name their replacement.
+  expectConfigError([] { withDisturbance("z3 = [1 0; 0 1]\n"); },
+                    {"d.ini:3", "z3", "rows 5-6 of `z`", "doc/migration.md"});
+  expectConfigError([] { withDisturbance("zeta0_2 = [1 0]\n"); }, {"row 2 of `zeta0`"});
+  expectConfigError([] { withDisturbance("freq_radps_12 = 1\n"); }, {"entry 12 of `freq_radps`"});
 }
 
 TEST(DisturbanceConfig, UnobservableObserverModelIsRefused) {
-  Config c = withDisturbance(
-      "freq_radps_1 = 1.0\nm1 = [1 0]\nfreq_radps_2 = 1.0\nm2 = [0 1]\n[observer]\nenabled = "
-      "true\n");
+  Config c =
+      withDisturbance("freq_radps = [1.0 1.0]\nm = [1 0; 0 1]\n[observer]\nenabled = true\n");
   expectConfigError([&] { observerFromConfig(c, observerBeliefFromConfig(c), 3); },
                     {"d.ini", "blocks 1 and 2", "same frequency"});
 }
@@ -256,7 +273,7 @@ TEST(DisturbanceConfig, PlantOnlyTermsAreCheckedByKey) {
   expectConfigError([] { withDisturbance("noise_bandwidth_hz = 0\n"); },
                     {"[disturbance] noise_bandwidth_hz", "out of range"});
   const Config mismatched = withDisturbance(
-      "z1 = [0.9998 -0.02; 0.02 0.9998]\nm1 = [1 1]\nunmodeled_freq_radps = [3 4]\n"
+      "z = [0.9998 -0.02; 0.02 0.9998]\nm = [1 1]\nunmodeled_freq_radps = [3 4]\n"
       "unmodeled_amplitude = [0.1]\n");
   expectConfigError(
       [&] { disturbanceFromConfig(mismatched, 0.02); },

@@ -75,14 +75,20 @@ TEST(MonteCarloConfigs, PhaseRotationKeepsEachHarmonicsAmplitude) {
   o.runs = 3;
   o.random_disturbance_phase = true;
   Config base = Config::embeddedDefault();
-  base.set("disturbance.zeta0_2=[0.03 0.04]");
+  base.set("disturbance.zeta0=[0.05 0; 0.03 0.04; 0.05 0; 0.05 0; 0.05 0; 0.05 0]");
   for (const Config& c : monteCarloConfigs(base, o)) {
-    const Eigen::VectorXd z1 = c.getVector("disturbance", "zeta0_1");
-    const Eigen::VectorXd z2 = c.getVector("disturbance", "zeta0_2");
-    EXPECT_NEAR(z1.norm(), 0.05, 1e-15);
-    EXPECT_NEAR(z2.norm(), 0.05, 1e-15);
-    EXPECT_GT(std::abs(z1(1)), 1e-6);                 // rotated away from [0.05 0]
-    EXPECT_FALSE(c.isSet("disturbance", "zeta0_7"));  // undefined blocks stay undefined
+    const Eigen::MatrixXd z = c.getMatrix("disturbance", "zeta0");
+    ASSERT_EQ(z.rows(), 6);  // one row per defined block, no more
+    for (Eigen::Index b = 0; b < z.rows(); ++b) EXPECT_NEAR(z.row(b).norm(), 0.05, 1e-15);
+    EXPECT_GT(std::abs(z(0, 1)), 1e-6);  // rotated away from [0.05 0]
+  }
+  // Without zeta0 every defined block starts from the documented [0.05 0], rotated.
+  Config unset = Config::fromText(
+      "[disturbance]\nenabled = true\nfreq_radps = [1 2]\nm = [1 0; 0 1]\n", "mc.ini");
+  for (const Config& c : monteCarloConfigs(unset, o)) {
+    const Eigen::MatrixXd z = c.getMatrix("disturbance", "zeta0");
+    ASSERT_EQ(z.rows(), 2);
+    EXPECT_NEAR(z.row(1).norm(), 0.05, 1e-15);
   }
 }
 

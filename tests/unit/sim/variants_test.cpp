@@ -46,7 +46,7 @@ TEST(ApplyVariant, OnlyControllerModelAndObserverKeysChange) {
     }
     EXPECT_EQ(c.getDouble("robot", "x0"), base.getDouble("robot", "x0"));
     EXPECT_EQ(c.getInt("simulation", "seed"), base.getInt("simulation", "seed"));
-    EXPECT_EQ(c.getVector("disturbance", "zeta0_1"), base.getVector("disturbance", "zeta0_1"));
+    EXPECT_EQ(c.getMatrix("disturbance", "zeta0"), base.getMatrix("disturbance", "zeta0"));
   }
 }
 
@@ -59,9 +59,8 @@ TEST(ApplyVariant, UnknownNameListsTheKnownOnes) {
 TEST(VariantConfigs, VariantTheBaseCannotRunIsNamedBeforeAnythingRuns) {
   Config base = Config::embeddedDefault();
   base.set("disturbance.enabled=false");
-  for (int b = 1; b <= 6; ++b) {  // no blocks left: nothing for the observer to model
-    for (const char* stem : {"z", "m", "zeta0_"})
-      base.set("disturbance." + std::string(stem) + std::to_string(b) + "=");
+  for (const char* key : {"z", "m", "zeta0"}) {  // no blocks left: nothing for the observer
+    base.set("disturbance." + std::string(key) + "=");
   }
   const auto ok = variantConfigs(base, {"mpc", "kanayama"});
   ASSERT_EQ(ok.size(), 2u);
