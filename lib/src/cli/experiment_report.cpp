@@ -8,6 +8,7 @@
 #include "agtrack/sim/monte_carlo.hpp"
 #include "agtrack/sim/sweep.hpp"
 #include "agtrack/sim/variants.hpp"
+#include "io/option_bindings.hpp"
 #include "pareto_plot.hpp"
 
 namespace agtrack::cli {
@@ -61,8 +62,7 @@ void writeRunFolders(const std::string& dir, const std::vector<std::string>& lab
                      const std::vector<Config>& configs, const std::vector<RunOutcome>& outcomes) {
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     writeRunOutputs((fs::path(dir) / labels[i]).string(), outcomes[i].records, outcomes[i].metrics,
-                    configs[i].effectiveIni(), false,
-                    configs[i].getBool("output", "variant_plots"));
+                    configs[i].effectiveIni(), false, outputOptions(configs[i]).variant_plots);
   }
 }
 

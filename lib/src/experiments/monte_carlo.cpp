@@ -8,6 +8,7 @@
 #include "agtrack/model/types.hpp"
 #include "agtrack/setup/controller_setup.hpp"
 #include "agtrack/sim/batch.hpp"
+#include "io/option_bindings.hpp"
 #include "report_table.hpp"
 
 namespace agtrack {
@@ -46,7 +47,7 @@ RunDraws drawRun(const MonteCarloOptions& o, int i) {
 // Perturbed values are written round-trip exact, so a zero offset leaves a value bit-identical.
 void rotateDisturbancePhases(const Config& base, const RunDraws& d, Config& c) {
   const std::vector<HarmonicBlock> blocks =
-      disturbanceBlocksFromConfig(base, base.getDouble("simulation", "period_s"));
+      disturbanceBlocksFromConfig(base, simulationOptions(base).period_s);
   if (blocks.empty()) return;
   std::string rows;
   for (size_t b = 0; b < blocks.size(); ++b) {

@@ -348,6 +348,56 @@ OptionBindings<UnmodeledDisturbance> makeUnmodeledDisturbanceBindings() {
   return b;
 }
 
+OptionBindings<SimulationOptions> makeSimulationBindings() {
+  using O = SimulationOptions;
+  OptionBindings<O> b("simulation");
+  b.number("period_s", &O::period_s, 1e-3, 1, "control period T [s] (paper: 0.02)");
+  b.number("duration_s", &O::duration_s, 0, 36000,
+           "simulated time [s] (at most 200000 control steps)", true);
+  b.integer("seed", &O::seed, 0, 2147483647,
+            "seed of every random draw (noise); same seed, same output");
+  return b;
+}
+
+OptionBindings<ControllerOptions> makeControllerBindings() {
+  using O = ControllerOptions;
+  OptionBindings<O> b("controller");
+  b.choice("type", &O::type,
+           {{"kanayama", ControllerType::kKanayama}, {"mpc", ControllerType::kMpc}},
+           "feedback law: kanayama (baseline) or mpc (relaxing-factor MPC, eqs. 22-31)");
+  b.number("assumed_lag_tau_s", &O::assumed_lag_tau_s, 0, 2,
+           "the actuator lag the controller believes in [s] (the plant's is robot.lag_tau_s; 0 "
+           "= none)");
+  b.number("assumed_delay_s", &O::assumed_delay_s, 0, 2,
+           "the command delay the controller believes in [s], a multiple of "
+           "simulation.period_s (the plant's is robot.delay_s)");
+  return b;
+}
+
+OptionBindings<MetricsOptions> makeMetricsBindings() {
+  using O = MetricsOptions;
+  OptionBindings<O> b("metrics");
+  b.number("steady_state_start_s", &O::steady_state_start_s, 0, 36000,
+           "start of the steady-state window for the *_ss metrics [s]");
+  b.boolean("compare_without_compensation", &O::compare_without_compensation,
+            "also run without the observer (same disturbance) and report both");
+  return b;
+}
+
+OptionBindings<OutputOptions> makeOutputBindings() {
+  using O = OutputOptions;
+  OptionBindings<O> b("output");
+  b.boolean("rawlog", &O::rawlog, "write run.rawlog (MRPT observations-only)");
+  b.boolean("plots", &O::plots, "write the PNG plots into plots/");
+  b.boolean("variant_plots", &O::variant_plots,
+            "compare: also plot each variant into its own folder (the overlay plots are always "
+            "drawn; sweep, montecarlo and robustness runs keep no folders)");
+  b.boolean("record_timing", &O::record_timing,
+            "write measured solve times (the only run.csv values that differ between identical "
+            "runs)");
+  return b;
+}
+
 }  // namespace
 
 std::string formatOptionNumber(double value) {
@@ -410,6 +460,22 @@ const OptionBindings<DisturbanceOptions>& disturbanceBindings() {
 
 const OptionBindings<UnmodeledDisturbance>& unmodeledDisturbanceBindings() {
   return once<UnmodeledDisturbance, makeUnmodeledDisturbanceBindings>();
+}
+
+const OptionBindings<SimulationOptions>& simulationBindings() {
+  return once<SimulationOptions, makeSimulationBindings>();
+}
+
+const OptionBindings<ControllerOptions>& controllerBindings() {
+  return once<ControllerOptions, makeControllerBindings>();
+}
+
+const OptionBindings<MetricsOptions>& metricsBindings() {
+  return once<MetricsOptions, makeMetricsBindings>();
+}
+
+const OptionBindings<OutputOptions>& outputBindings() {
+  return once<OutputOptions, makeOutputBindings>();
 }
 
 }  // namespace agtrack

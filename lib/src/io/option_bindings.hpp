@@ -9,6 +9,7 @@
 #include "agtrack/mpc/options.hpp"
 #include "agtrack/observer/harmonic_observer.hpp"
 #include "io/option_binding.hpp"
+#include "io/run_options.hpp"
 
 namespace agtrack {
 
@@ -28,5 +29,30 @@ const OptionBindings<ObserverOptions>& observerBindings();
 const OptionBindings<DisturbanceOptions>& disturbanceBindings();
 /// [disturbance] after the harmonic blocks: the plant-only terms.
 const OptionBindings<UnmodeledDisturbance>& unmodeledDisturbanceBindings();
+/// [simulation].
+const OptionBindings<SimulationOptions>& simulationBindings();
+/// [controller] (the Kanayama gains are [kanayama]).
+const OptionBindings<ControllerOptions>& controllerBindings();
+/// [metrics].
+const OptionBindings<MetricsOptions>& metricsBindings();
+/// [output].
+const OptionBindings<OutputOptions>& outputBindings();
+
+/// The struct `bindings` fill from `config`.
+template <class S>
+S readOptions(const Config& config, const OptionBindings<S>& bindings) {
+  S s{};
+  bindings.read(config, s);
+  return s;
+}
+
+inline SimulationOptions simulationOptions(const Config& c) {
+  return readOptions(c, simulationBindings());
+}
+inline ControllerOptions controllerOptions(const Config& c) {
+  return readOptions(c, controllerBindings());
+}
+inline MetricsOptions metricsOptions(const Config& c) { return readOptions(c, metricsBindings()); }
+inline OutputOptions outputOptions(const Config& c) { return readOptions(c, outputBindings()); }
 
 }  // namespace agtrack

@@ -35,14 +35,6 @@ OptionDef positive(const char* s, const char* k, const char* def, const char* he
   return number(s, k, def, help, 0.0, hi, true);
 }
 
-OptionDef integer(const char* s, const char* k, const char* def, const char* help, double lo,
-                  double hi) {
-  OptionDef d = base(s, k, OptionKind::kInt, def, help);
-  d.min = lo;
-  d.max = hi;
-  return d;
-}
-
 OptionDef boolean(const char* s, const char* k, const char* def, const char* help) {
   return base(s, k, OptionKind::kBool, def, help);
 }
@@ -52,15 +44,6 @@ OptionDef choice(const char* s, const char* k, const char* def, const char* help
   OptionDef d = base(s, k, OptionKind::kChoice, def, help);
   d.choices = std::move(choices);
   return d;
-}
-
-void addSimulation(std::vector<OptionDef>& t) {
-  t.push_back(
-      number("simulation", "period_s", "0.02", "control period T [s] (paper: 0.02)", 1e-3, 1));
-  t.push_back(number("simulation", "duration_s", "60",
-                     "simulated time [s] (at most 200000 control steps)", 0, 36000, true));
-  t.push_back(integer("simulation", "seed", "1",
-                      "seed of every random draw (noise); same seed, same output", 0, 2147483647));
 }
 
 void addRecordedReference(std::vector<OptionDef>& t) {
@@ -213,36 +196,6 @@ void addUavAirframe(std::vector<OptionDef>& t) {
   t.back().max = 100;
 }
 
-void addController(std::vector<OptionDef>& t) {
-  t.push_back(choice("controller", "type", "kanayama",
-                     "feedback law: kanayama (baseline) or mpc (relaxing-factor MPC, eqs. 22-31)",
-                     {"kanayama", "mpc"}));
-  t.push_back(number("controller", "assumed_lag_tau_s", "0",
-                     "the actuator lag the controller believes in [s] (the plant's is "
-                     "robot.lag_tau_s; 0 = none)",
-                     0, 2));
-  t.push_back(number("controller", "assumed_delay_s", "0",
-                     "the command delay the controller believes in [s], a multiple of "
-                     "simulation.period_s (the plant's is robot.delay_s)",
-                     0, 2));
-  append(t, kanayamaBindings());
-}
-
-void addOutputs(std::vector<OptionDef>& t) {
-  t.push_back(number("metrics", "steady_state_start_s", "30",
-                     "start of the steady-state window for the *_ss metrics [s]", 0, 36000));
-  t.push_back(boolean("metrics", "compare_without_compensation", "false",
-                      "also run without the observer (same disturbance) and report both"));
-  t.push_back(boolean("output", "rawlog", "true", "write run.rawlog (MRPT observations-only)"));
-  t.push_back(boolean("output", "plots", "true", "write the PNG plots into plots/"));
-  t.push_back(boolean("output", "variant_plots", "false",
-                      "compare: also plot each variant into its own folder (the overlay plots are "
-                      "always drawn; sweep, montecarlo and robustness runs keep no folders)"));
-  t.push_back(boolean("output", "record_timing", "true",
-                      "write measured solve times (the only run.csv values that differ between "
-                      "identical runs)"));
-}
-
 // Live mode (agtrack live / agtrack plant): ZeroMQ endpoints, topics and the link's safety.
 void addLive(std::vector<OptionDef>& t) {
   auto endpoint = [&](const char* k, const char* def, const char* help) {
@@ -270,17 +223,19 @@ void addLive(std::vector<OptionDef>& t) {
 
 std::vector<OptionDef> buildOptionTable() {
   std::vector<OptionDef> t;
-  addSimulation(t);
+  append(t, simulationBindings());
   append(t, robotBindings());
   addReference(t);
   addUavMission(t);
   addUavAirframe(t);
-  addController(t);
+  append(t, controllerBindings());
+  append(t, kanayamaBindings());
   append(t, mpcBindings());
   addDisturbance(t);
   append(t, observerBindings());
   append(t, estimatorBindings());
-  addOutputs(t);
+  append(t, metricsBindings());
+  append(t, outputBindings());
   addLive(t);
   return t;
 }

@@ -9,6 +9,7 @@
 #include "agtrack/io/run_output.hpp"
 #include "agtrack/metrics/metrics.hpp"
 #include "agtrack/sim/scenario.hpp"
+#include "io/option_bindings.hpp"
 #include "live.hpp"
 #include "messages.hpp"
 #include "zmq_link.hpp"
@@ -91,8 +92,8 @@ int runPlant(const Config& config, const std::string& out_dir, const std::atomic
   Scenario s = buildScenario(config);
   DiffDrivePlant plant(s.plant, s.loop.period_s);
   const RunFolderLock folder(out_dir);
-  RunOutputWriter outputs(out_dir, config.effectiveIni(), config.getBool("output", "rawlog"),
-                          config.getBool("output", "plots"));
+  RunOutputWriter outputs(out_dir, config.effectiveIni(), outputOptions(config).rawlog,
+                          outputOptions(config).plots);
   TrackingMetricsAccumulator tracking(s.loop.period_s, s.steady_state_start_s);
   ZmqContext ctx;
   RemoteController remote(ls, ctx, s.loop.period_s, stop);

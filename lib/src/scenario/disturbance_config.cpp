@@ -24,7 +24,7 @@ UnmodeledDisturbance unmodeledFromConfig(const Config& c) {
 DisturbanceOptions disturbanceFromConfig(const Config& c, double T) {
   DisturbanceOptions d;
   disturbanceBindings().read(c, d);
-  d.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
+  d.seed = static_cast<std::uint64_t>(simulationOptions(c).seed);
   d.blocks = disturbanceBlocksFromConfig(c, T);
   d.unmodeled = unmodeledFromConfig(c);
   if (d.enabled && d.blocks.empty()) {

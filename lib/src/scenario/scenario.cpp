@@ -78,8 +78,9 @@ void checkRecordedFeasibility(const Config& c, SampledReference& ref, Scenario& 
 
 Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_progress) {
   Scenario s;
-  s.loop.period_s = c.getDouble("simulation", "period_s");
-  s.loop.duration_s = c.getDouble("simulation", "duration_s");
+  const SimulationOptions sim = simulationOptions(c);
+  s.loop.period_s = sim.period_s;
+  s.loop.duration_s = sim.duration_s;
   if (s.loop.duration_s < s.loop.period_s) {
     throw ConfigError(c.source() + " [simulation] duration_s must be at least period_s");
   }
@@ -100,7 +101,7 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
     throw ConfigError(c.source() + " [robot] delay_s = " + std::to_string(p.delay_s) +
                       ": must be a multiple of the simulator's 0.5 ms substep");
   }
-  p.seed = static_cast<std::uint64_t>(c.getInt("simulation", "seed"));
+  p.seed = static_cast<std::uint64_t>(sim.seed);
   s.loop.disturbance = disturbanceFromConfig(c, s.loop.period_s);
   s.reference = buildReference(c, s.warnings, load_progress);
   if (auto* rec = dynamic_cast<SampledReference*>(s.reference.get())) {
@@ -111,7 +112,7 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
     }
   }
   s.controller = buildController(c);
-  s.steady_state_start_s = c.getDouble("metrics", "steady_state_start_s");
+  s.steady_state_start_s = metricsOptions(c).steady_state_start_s;
   if (s.steady_state_start_s >= s.loop.duration_s) {
     throw ConfigError(c.source() + " [metrics] steady_state_start_s must be below duration_s");
   }
@@ -178,7 +179,7 @@ RunOutcome runScenario(const Config& config, const std::function<void(double)>& 
   s.loop.progress = progress;
   DiffDrivePlant plant(s.plant, s.loop.period_s);
   RunOutcome out;
-  const bool record_timing = config.getBool("output", "record_timing");
+  const bool record_timing = outputOptions(config).record_timing;
   TrackingMetricsAccumulator tracking(s.loop.period_s, s.steady_state_start_s);
   DisturbanceMetricsAccumulator disturbance(s.steady_state_start_s);
   if (!sink)
@@ -196,7 +197,7 @@ RunOutcome runScenario(const Config& config, const std::function<void(double)>& 
   });
   out.metrics = tracking.finish();
   disturbance.write(out.metrics);
-  if (config.getBool("metrics", "compare_without_compensation")) {
+  if (metricsOptions(config).compare_without_compensation) {
     if (!config.getBool("observer", "enabled")) {
       throw ConfigError(config.source() +
                         " [metrics] compare_without_compensation needs "

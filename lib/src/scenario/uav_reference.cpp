@@ -5,6 +5,7 @@
 #include "agtrack/io/path_loader.hpp"
 #include "agtrack/sim/scenario.hpp"
 #include "agtrack/uav/flight.hpp"
+#include "io/option_bindings.hpp"
 
 namespace agtrack {
 
@@ -53,7 +54,7 @@ FlightOptions flightOptionsFromConfig(const Config& c, double duration_s) {
   f.integration_rate_hz = c.getDouble("uav", "integration_rate_hz");
   f.output_rate_hz = c.getDouble("uav", "output_rate_hz");
   f.duration_s = duration_s;
-  f.seed = static_cast<unsigned>(c.getInt("simulation", "seed"));
+  f.seed = static_cast<unsigned>(simulationOptions(c).seed);
   f.max_tilt_deg = c.getDouble("uav", "max_tilt_deg");
   f.yaw_mode = c.getString("uav", "yaw") == "fixed" ? YawMode::kFixed : YawMode::kFaceTravel;
   // Multi-harmonic wind (eq. 14 style): one row of amplitudes per frequency.
@@ -87,7 +88,7 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
                       ": must divide integration_rate_hz = " + std::to_string(integration));
   }
   // Fly past the end of the run so the MPC preview (up to a few seconds) stays defined.
-  const double duration = c.getDouble("simulation", "duration_s") + 10.0;
+  const double duration = simulationOptions(c).duration_s + 10.0;
   if (duration * output > static_cast<double>(kMaxPathSamples)) {
     throw ConfigError(c.source() + " [uav] output_rate_hz = " + std::to_string(output) +
                       " over (simulation.duration_s + 10 s) logs " +
@@ -97,7 +98,7 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
   try {
     const Mission mission = missionFromConfig(c);
     const FlightLog log = simulateFlight(mission, flightOptionsFromConfig(c, duration));
-    if (mission.duration() < c.getDouble("simulation", "duration_s")) {
+    if (mission.duration() < simulationOptions(c).duration_s) {
       warnings.push_back("the UAV mission ends at t = " + std::to_string(mission.duration()) +
                          " s, before simulation.duration_s; the UAV then hovers");
     }

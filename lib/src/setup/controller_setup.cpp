@@ -30,9 +30,10 @@ ObserverModel observerModel(const Config& c, const ObserverBelief& belief) {
 // [controller] assumed_*: the controller's belief about the actuators (never robot.*).
 ActuatorBelief actuatorBeliefFromConfig(const Config& c) {
   ActuatorBelief b;
-  b.lag_tau_s = c.getDouble("controller", "assumed_lag_tau_s");
-  const double T = c.getDouble("simulation", "period_s");
-  const double delay = c.getDouble("controller", "assumed_delay_s");
+  const ControllerOptions belief = controllerOptions(c);
+  b.lag_tau_s = belief.assumed_lag_tau_s;
+  const double T = simulationOptions(c).period_s;
+  const double delay = belief.assumed_delay_s;
   const double steps = std::round(delay / T);
   if (std::abs(delay - steps * T) > 1e-9 * std::max(1.0, delay / T)) {
     throw ConfigError(c.source() + " [controller] assumed_delay_s = " + std::to_string(delay) +
@@ -46,7 +47,8 @@ ActuatorBelief actuatorBeliefFromConfig(const Config& c) {
 }  // namespace
 
 std::unique_ptr<Controller> buildController(const Config& c) {
-  const bool mpc = c.getString("controller", "type") == "mpc";
+  const bool mpc = controllerOptions(c).type == ControllerType::kMpc;
+  const double T = simulationOptions(c).period_s;
   std::unique_ptr<Controller> feedback;
   if (mpc) {
     feedback = buildMpcController(c);
@@ -70,13 +72,10 @@ std::unique_ptr<Controller> buildController(const Config& c) {
     const MpcOptions mo = mpcOptionsFromConfig(c);
     co.feedforward = FeedforwardMode::kPlanned;
     co.horizon = mo.horizon;
-    co.steps_per_prediction =
-        static_cast<int>(std::lround(mo.predictionPeriod(c.getDouble("simulation", "period_s")) /
-                                     c.getDouble("simulation", "period_s")));
+    co.steps_per_prediction = static_cast<int>(std::lround(mo.predictionPeriod(T) / T));
   }
   try {
-    return std::make_unique<HybridController>(std::move(feedback), std::move(observer), co,
-                                              c.getDouble("simulation", "period_s"));
+    return std::make_unique<HybridController>(std::move(feedback), std::move(observer), co, T);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(c.source() + ": " + e.what());
   }

@@ -25,9 +25,9 @@ MpcOptions mpcOptionsFromConfig(const Config& c) {
   mpcBindings().read(c, o);
   o.u_min = limitsOr(c, "u_min", -1.0);
   o.u_max = limitsOr(c, "u_max", 1.0);
-  o.lag_tau_s = c.getDouble("controller", "assumed_lag_tau_s");
+  o.lag_tau_s = controllerOptions(c).assumed_lag_tau_s;
   try {
-    o.validate(c.getDouble("simulation", "period_s"));
+    o.validate(simulationOptions(c).period_s);
   } catch (const std::invalid_argument& e) {
     // MpcOptions names its fields; the ini key of dt_pred carries its unit.
     std::string msg = e.what();
@@ -41,8 +41,8 @@ MpcOptions mpcOptionsFromConfig(const Config& c) {
 std::unique_ptr<Controller> buildMpcController(const Config& c) {
   const PreviewMode preview =
       c.getString("mpc", "preview") == "full" ? PreviewMode::kFull : PreviewMode::kConstantTwist;
-  return std::make_unique<MpcController>(mpcOptionsFromConfig(c),
-                                         c.getDouble("simulation", "period_s"), preview);
+  return std::make_unique<MpcController>(mpcOptionsFromConfig(c), simulationOptions(c).period_s,
+                                         preview);
 }
 
 }  // namespace agtrack

@@ -36,7 +36,7 @@ std::string ownModelMessage(std::string msg) {
 
 ObserverBelief observerBeliefFromConfig(const Config& c) {
   ObserverBelief b;
-  const double T = c.getDouble("simulation", "period_s");
+  const double T = simulationOptions(c).period_s;
   if (c.getString("observer", "model") == "disturbance") {
     b.blocks = disturbanceBlocksFromConfig(c, T);
     // Its channel, direction and stability rule only, never the plant-only terms.
@@ -73,7 +73,7 @@ std::optional<HarmonicObserver> observerFromConfig(const Config& c, const Observ
   }
   try {
     const Exosystem model(belief.blocks, belief.allow_unstable);
-    checkObservable(model, c.getDouble("simulation", "period_s"));  // messages in rad/s
+    checkObservable(model, simulationOptions(c).period_s);  // messages in rad/s
     return HarmonicObserver(model, output_dim, observerOptionsFromConfig(c, belief.direction));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(c.source() + ": " + (belief.own ? ownModelMessage(e.what()) : e.what()));

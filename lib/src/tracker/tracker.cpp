@@ -6,6 +6,7 @@
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/setup/controller_setup.hpp"
+#include "io/option_bindings.hpp"
 
 namespace agtrack {
 
@@ -85,7 +86,7 @@ bool finite(const ReferenceSample& s) {
 
 TrackerSettings settingsFromConfig(const Config& c) {
   TrackerSettings s;
-  s.period_s = c.getDouble("simulation", "period_s");
+  s.period_s = simulationOptions(c).period_s;
   const Eigen::Vector2d limits = robotLimitsFromConfig(c);
   s.v_max = limits(0);
   s.w_max = limits(1);

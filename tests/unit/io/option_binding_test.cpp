@@ -35,6 +35,10 @@ TEST(OptionBinding, DefaultStructsAreWhatAnEmptyConfigReadsTo) {
   EXPECT_EQ(readFromEmpty(observerBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(disturbanceBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(unmodeledDisturbanceBindings()), Keys{});
+  EXPECT_EQ(readFromEmpty(simulationBindings()), Keys{});
+  EXPECT_EQ(readFromEmpty(controllerBindings()), Keys{});
+  EXPECT_EQ(readFromEmpty(metricsBindings()), Keys{});
+  EXPECT_EQ(readFromEmpty(outputBindings()), Keys{});
 }
 
 TEST(OptionBinding, TheReadersOfAnEmptyConfigGiveTheDefaultStructs) {
@@ -74,6 +78,13 @@ TEST(OptionBinding, ASetValueReachesItsMember) {
   UnmodeledDisturbance u;
   unmodeledDisturbanceBindings().read(c, u);
   EXPECT_EQ(u.unmodeled_freq_radps, Eigen::Vector2d(3, 4));
+  c.set("simulation.seed=2147483647");
+  c.set("controller.type=mpc");
+  c.set("output.record_timing=false");
+  EXPECT_EQ(simulationOptions(c).seed, 2147483647);
+  EXPECT_EQ(controllerOptions(c).type, ControllerType::kMpc);
+  EXPECT_FALSE(outputOptions(c).record_timing);
+  EXPECT_EQ(outputBindings().differences(outputOptions(c), OutputOptions{}), Keys{"record_timing"});
 }
 
 TEST(OptionBinding, NumbersAreWrittenShortAndReadBackExactly) {
@@ -132,6 +143,10 @@ TEST(OptionBinding, NoReaderNamesABoundOption) {
   expectNamedOnlyByItsBinding(observerBindings(), files);
   expectNamedOnlyByItsBinding(disturbanceBindings(), files);
   expectNamedOnlyByItsBinding(unmodeledDisturbanceBindings(), files);
+  expectNamedOnlyByItsBinding(simulationBindings(), files);
+  expectNamedOnlyByItsBinding(controllerBindings(), files);
+  expectNamedOnlyByItsBinding(metricsBindings(), files);
+  expectNamedOnlyByItsBinding(outputBindings(), files);
 }
 
 TEST(OptionBinding, EveryRegistryRowIsDeclaredOnce) {
