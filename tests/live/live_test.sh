@@ -111,7 +111,11 @@ signal)
   [ "$live_rows" = "$run_rows" ] || fail "live: live.csv has $live_rows rows, run.csv $run_rows"
   ;;
 fuzz)
-  timeout 20 "$app" live "${common[@]}" --set live.give_up_s=1 --out "$work/live" \
+  # live gives up give_up_s after its start (no message is valid), so the sender must start and
+  # deliver all 1000 within it: 3 s instead of 1 s, now that the case shares the cores with other
+  # tests (it failed once in a ctest -j3 run whose output was not kept; 12 runs under up to six
+  # busy loops with 1 s passed, each delivering 1000 of 1000).
+  timeout 20 "$app" live "${common[@]}" --set live.give_up_s=3 --out "$work/live" \
     >"$work/live.out" 2>"$work/live.err" &
   live=$!
   timeout 15 "$sender" "tcp://127.0.0.1:$pp" "tcp://127.0.0.1:$tp" 1000 7 ||

@@ -80,6 +80,18 @@ class OptionBindings {
         });
   }
 
+  /// A text (kString); `optional` when it may be left empty.
+  OptionBindings& text(const char* key, std::string S::*member, const char* help,
+                       bool optional = false) {
+    OptionDef d = row(key, OptionKind::kString, help);
+    d.optional = optional;
+    return add(
+        d, [member](const S& s) { return s.*member; },
+        [member](const Config& c, const OptionDef& def, S& s) {
+          s.*member = c.getString(def.section, def.key);
+        });
+  }
+
   /// One of `names` (ini text -> value); every value of the member must have a name.
   template <class E>
   OptionBindings& choice(const char* key, E S::*member,

@@ -398,6 +398,79 @@ OptionBindings<OutputOptions> makeOutputBindings() {
   return b;
 }
 
+OptionBindings<ReferenceOptions> makeReferenceBindings() {
+  using O = ReferenceOptions;
+  using T = ReferenceType;
+  OptionBindings<O> b("reference");
+  b.choice("type", &O::type,
+           {{"circle", T::kCircle},
+            {"lemniscate", T::kLemniscate},
+            {"line", T::kLine},
+            {"s_curve", T::kSCurve},
+            {"rawlog", T::kRawlog},
+            {"text", T::kText},
+            {"quadrotor", T::kQuadrotor}},
+           "trajectory generator, or a recorded path (rawlog, text)");
+  b.number("x0", &O::x0, -kMaxOptionCoordinate, kMaxOptionCoordinate,
+           "start x [m] (circle, line, s_curve)");
+  b.number("y0", &O::y0, -kMaxOptionCoordinate, kMaxOptionCoordinate,
+           "start y [m] (circle, line, s_curve)");
+  b.number("theta0_deg", &O::theta0_deg, -360, 360, "start heading [deg] (circle, line, s_curve)");
+  b.number("v", &O::v, -100, 100, "speed v_r [m/s] (circle, line; s_curve mean)");
+  b.number("w", &O::w, -100, 100, "turn rate w_r [rad/s] (circle)");
+  b.number("lemniscate_half_width_m", &O::lemniscate_half_width_m, 1e-3, 1e6,
+           "half width of the figure-8 [m]");
+  b.number("lemniscate_period_s", &O::lemniscate_period_s, 0.1, 1e6, "time for one figure-8 [s]");
+  b.number("lemniscate_rotation_deg", &O::lemniscate_rotation_deg, -360, 360,
+           "rotation of the figure-8 [deg]");
+  b.number("lemniscate_center_x", &O::lemniscate_center_x, -kMaxOptionCoordinate,
+           kMaxOptionCoordinate, "figure-8 centre x [m]");
+  b.number("lemniscate_center_y", &O::lemniscate_center_y, -kMaxOptionCoordinate,
+           kMaxOptionCoordinate, "figure-8 centre y [m]");
+  b.number("s_curve_dv", &O::s_curve_dv, 0, 100, "speed oscillation amplitude [m/s]");
+  b.number("s_curve_speed_period_s", &O::s_curve_speed_period_s, 0.1, 1e6,
+           "speed oscillation period [s]");
+  b.number("s_curve_amplitude_m", &O::s_curve_amplitude_m, 0, 1e6, "lateral amplitude [m]");
+  b.number("s_curve_wavelength_m", &O::s_curve_wavelength_m, 1e-2, 1e7,
+           "wavelength along the path [m]");
+  OptionDef file = unboundRow("file", OptionKind::kString, "",
+                              "recorded path (rawlog, text); relative to the config file's folder");
+  file.optional = true;
+  b.custom(
+      file, [](const O& o) { return o.file; },
+      [](const Config& c, const OptionDef& def, O& o) {
+        o.file = c.getPath(def.section, def.key);
+      });
+  b.text("label", &O::label,
+         "rawlog sensor label of the pose stream (\"\" = SF odometry, or the only stream); a "
+         "run's own run.rawlog: UAV_POSE",
+         true);
+  b.number("text_rate_hz", &O::text_rate_hz, 0, 1e4,
+           "sample rate of text rows without time ('x y phi', 'x y z yaw pitch roll') [Hz] (0 = "
+           "rows carry t)");
+  b.number("rawlog_rate_hz", &O::rawlog_rate_hz, 0, 1e4,
+           "SF rawlogs: odometry actions per second, timing actions without a timestamp (over "
+           "their frame's observation time) [Hz] (0 = observation time)");
+  b.number("max_gap_s", &O::max_gap_s, 0, 3600, "largest time step allowed between entries [s]",
+           true);
+  b.number("smoothing_s", &O::smoothing_s, 0, 60,
+           "std. deviation of the Gaussian smoothing of recorded positions [s] (0 = none)");
+  b.number("stop_speed_mps", &O::stop_speed_mps, 0, 10,
+           "below this speed a recorded or UAV path counts as stopped: the heading is held and "
+           "w_r = 0 [m/s]");
+  b.boolean("translate_to_start", &O::translate_to_start,
+            "shift a recorded path so it starts at (x0, y0)");
+  b.boolean("retime_to_limits", &O::retime_to_limits,
+            "slow a recorded path down uniformly until it respects the robot limits");
+  b.number("broadcast_rate_hz", &O::broadcast_rate_hz, 0, 1e4,
+           "rate at which the AMR receives the UAV state [Hz] (0 = every step)");
+  b.number("broadcast_latency_s", &O::broadcast_latency_s, 0, 10,
+           "age of a received UAV state [s]");
+  b.boolean("extrapolate", &O::extrapolate,
+            "predict a received state forward to the current time (eq. 2)");
+  return b;
+}
+
 }  // namespace
 
 std::string formatOptionNumber(double value) {
@@ -476,6 +549,10 @@ const OptionBindings<MetricsOptions>& metricsBindings() {
 
 const OptionBindings<OutputOptions>& outputBindings() {
   return once<OutputOptions, makeOutputBindings>();
+}
+
+const OptionBindings<ReferenceOptions>& referenceBindings() {
+  return once<ReferenceOptions, makeReferenceBindings>();
 }
 
 }  // namespace agtrack

@@ -37,6 +37,8 @@ const OptionBindings<ControllerOptions>& controllerBindings();
 const OptionBindings<MetricsOptions>& metricsBindings();
 /// [output].
 const OptionBindings<OutputOptions>& outputBindings();
+/// [reference]; `file` is read as a path relative to the config file's folder.
+const OptionBindings<ReferenceOptions>& referenceBindings();
 
 /// The struct `bindings` fill from `config`.
 template <class S>
@@ -54,5 +56,8 @@ inline ControllerOptions controllerOptions(const Config& c) {
 }
 inline MetricsOptions metricsOptions(const Config& c) { return readOptions(c, metricsBindings()); }
 inline OutputOptions outputOptions(const Config& c) { return readOptions(c, outputBindings()); }
+inline ReferenceOptions referenceOptions(const Config& c) {
+  return readOptions(c, referenceBindings());
+}
 
 }  // namespace agtrack

@@ -35,91 +35,11 @@ OptionDef positive(const char* s, const char* k, const char* def, const char* he
   return number(s, k, def, help, 0.0, hi, true);
 }
 
-OptionDef boolean(const char* s, const char* k, const char* def, const char* help) {
-  return base(s, k, OptionKind::kBool, def, help);
-}
-
 OptionDef choice(const char* s, const char* k, const char* def, const char* help,
                  std::vector<std::string> choices) {
   OptionDef d = base(s, k, OptionKind::kChoice, def, help);
   d.choices = std::move(choices);
   return d;
-}
-
-void addRecordedReference(std::vector<OptionDef>& t) {
-  OptionDef file = base("reference", "file", OptionKind::kString, "",
-                        "recorded path (rawlog, text); relative to the config file's folder");
-  file.optional = true;
-  t.push_back(file);
-  OptionDef label = base("reference", "label", OptionKind::kString, "",
-                         "rawlog sensor label of the pose stream (\"\" = SF odometry, or the only "
-                         "stream); a run's own run.rawlog: UAV_POSE");
-  label.optional = true;
-  t.push_back(label);
-  t.push_back(number("reference", "text_rate_hz", "0",
-                     "sample rate of text rows without time ('x y phi', 'x y z yaw pitch roll') "
-                     "[Hz] (0 = rows carry t)",
-                     0, 1e4));
-  t.push_back(number("reference", "rawlog_rate_hz", "0",
-                     "SF rawlogs: odometry actions per second, timing actions without a "
-                     "timestamp (over their frame's observation time) [Hz] (0 = observation time)",
-                     0, 1e4));
-  t.push_back(positive("reference", "max_gap_s", "2",
-                       "largest time step allowed between entries [s]", 3600));
-  t.push_back(number(
-      "reference", "smoothing_s", "0",
-      "std. deviation of the Gaussian smoothing of recorded positions [s] (0 = none)", 0, 60));
-  t.push_back(number("reference", "stop_speed_mps", "0.02",
-                     "below this speed a recorded or UAV path counts as stopped: the heading is "
-                     "held and w_r = 0 [m/s]",
-                     0, 10));
-  t.push_back(boolean("reference", "translate_to_start", "false",
-                      "shift a recorded path so it starts at (x0, y0)"));
-  t.push_back(boolean("reference", "retime_to_limits", "false",
-                      "slow a recorded path down uniformly until it respects the robot limits"));
-}
-
-void addBroadcast(std::vector<OptionDef>& t) {
-  t.push_back(number("reference", "broadcast_rate_hz", "0",
-                     "rate at which the AMR receives the UAV state [Hz] (0 = every step)", 0, 1e4));
-  t.push_back(
-      number("reference", "broadcast_latency_s", "0", "age of a received UAV state [s]", 0, 10));
-  t.push_back(boolean("reference", "extrapolate", "true",
-                      "predict a received state forward to the current time (eq. 2)"));
-}
-
-void addReference(std::vector<OptionDef>& t) {
-  t.push_back(choice("reference", "type", "circle",
-                     "trajectory generator, or a recorded path (rawlog, text)",
-                     {"circle", "lemniscate", "line", "s_curve", "rawlog", "text", "quadrotor"}));
-  t.push_back(number("reference", "x0", "0", "start x [m] (circle, line, s_curve)",
-                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
-  t.push_back(number("reference", "y0", "0", "start y [m] (circle, line, s_curve)",
-                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
-  t.push_back(number("reference", "theta0_deg", "0", "start heading [deg] (circle, line, s_curve)",
-                     -360, 360));
-  t.push_back(
-      number("reference", "v", "0.08", "speed v_r [m/s] (circle, line; s_curve mean)", -100, 100));
-  t.push_back(number("reference", "w", "0.1", "turn rate w_r [rad/s] (circle)", -100, 100));
-  t.push_back(number("reference", "lemniscate_half_width_m", "1.0",
-                     "half width of the figure-8 [m]", 1e-3, 1e6));
-  t.push_back(
-      number("reference", "lemniscate_period_s", "60", "time for one figure-8 [s]", 0.1, 1e6));
-  t.push_back(number("reference", "lemniscate_rotation_deg", "0", "rotation of the figure-8 [deg]",
-                     -360, 360));
-  t.push_back(number("reference", "lemniscate_center_x", "0", "figure-8 centre x [m]",
-                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
-  t.push_back(number("reference", "lemniscate_center_y", "0", "figure-8 centre y [m]",
-                     -kMaxOptionCoordinate, kMaxOptionCoordinate));
-  t.push_back(
-      number("reference", "s_curve_dv", "0.05", "speed oscillation amplitude [m/s]", 0, 100));
-  t.push_back(number("reference", "s_curve_speed_period_s", "20", "speed oscillation period [s]",
-                     0.1, 1e6));
-  t.push_back(number("reference", "s_curve_amplitude_m", "0.5", "lateral amplitude [m]", 0, 1e6));
-  t.push_back(
-      number("reference", "s_curve_wavelength_m", "4", "wavelength along the path [m]", 1e-2, 1e7));
-  addRecordedReference(t);
-  addBroadcast(t);
 }
 
 OptionDef vec(const char* s, const char* k, const char* def, const char* help, int n,
@@ -225,7 +145,7 @@ std::vector<OptionDef> buildOptionTable() {
   std::vector<OptionDef> t;
   append(t, simulationBindings());
   append(t, robotBindings());
-  addReference(t);
+  append(t, referenceBindings());
   addUavMission(t);
   addUavAirframe(t);
   append(t, controllerBindings());

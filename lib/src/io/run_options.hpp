@@ -4,6 +4,8 @@
 // ([metrics]) and the outputs ([output]). Bound to their rows in io/option_bindings.cpp; the
 // defaults here are the documented ones (doc/options.md is printed from them).
 
+#include <string>
+
 namespace agtrack {
 
 struct SimulationOptions {
@@ -30,6 +32,40 @@ struct OutputOptions {
   bool plots = true;
   bool variant_plots = false;
   bool record_timing = true;
+};
+
+enum class ReferenceType { kCircle, kLemniscate, kLine, kSCurve, kRawlog, kText, kQuadrotor };
+
+/// [reference]: the target trajectory, a generator's parameters or a recorded path, and how
+/// the AMR receives it.
+struct ReferenceOptions {
+  ReferenceType type = ReferenceType::kCircle;
+  double x0 = 0;          ///< start x [m] (circle, line, s_curve)
+  double y0 = 0;          ///< start y [m]
+  double theta0_deg = 0;  ///< start heading [deg]
+  double v = 0.08;        ///< speed v_r [m/s]
+  double w = 0.1;         ///< turn rate w_r [rad/s] (circle)
+  double lemniscate_half_width_m = 1;
+  double lemniscate_period_s = 60;
+  double lemniscate_rotation_deg = 0;
+  double lemniscate_center_x = 0;
+  double lemniscate_center_y = 0;
+  double s_curve_dv = 0.05;
+  double s_curve_speed_period_s = 20;
+  double s_curve_amplitude_m = 0.5;
+  double s_curve_wavelength_m = 4;
+  std::string file;   ///< recorded path, resolved against the config file's folder ("" = none)
+  std::string label;  ///< rawlog sensor label of the pose stream
+  double text_rate_hz = 0;
+  double rawlog_rate_hz = 0;
+  double max_gap_s = 2;
+  double smoothing_s = 0;
+  double stop_speed_mps = 0.02;
+  bool translate_to_start = false;
+  bool retime_to_limits = false;
+  double broadcast_rate_hz = 0;
+  double broadcast_latency_s = 0;
+  bool extrapolate = true;
 };
 
 }  // namespace agtrack

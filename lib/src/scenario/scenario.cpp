@@ -9,48 +9,44 @@ namespace agtrack {
 
 namespace {
 
-Pose2 startPose(const Config& c, const std::string& section) {
-  return {c.getDouble(section, "x0"), c.getDouble(section, "y0"),
-          c.getDouble(section, "theta0_deg") * kDegToRad};
+// [robot] x0, y0, theta0_deg (unbound rows of robotBindings()).
+Pose2 robotStartPose(const Config& c) {
+  return {c.getDouble("robot", "x0"), c.getDouble("robot", "y0"),
+          c.getDouble("robot", "theta0_deg") * kDegToRad};
 }
 
 }  // namespace
 
 std::unique_ptr<Reference> buildReference(const Config& c, std::vector<std::string>& warnings,
                                           const std::function<void(size_t)>& load_progress) {
-  const std::string type = c.getString("reference", "type");
-  if (type == "rawlog" || type == "text") return buildRecordedReference(c, warnings, load_progress);
-  if (type == "quadrotor") return buildQuadrotorReference(c, warnings);
-  const Pose2 start = startPose(c, "reference");
-  const double v = c.getDouble("reference", "v");
-  if (type == "circle") {
-    if (c.getDouble("reference", "w") == 0.0) {
+  const ReferenceOptions r = referenceOptions(c);
+  if (r.type == ReferenceType::kRawlog || r.type == ReferenceType::kText) {
+    return buildRecordedReference(c, warnings, load_progress);
+  }
+  if (r.type == ReferenceType::kQuadrotor) return buildQuadrotorReference(c, warnings);
+  const Pose2 start{r.x0, r.y0, r.theta0_deg * kDegToRad};
+  if (r.type == ReferenceType::kCircle) {
+    if (r.w == 0.0) {
       throw ConfigError(c.source() +
                         " [reference] w = 0: a circle needs a non-zero turn rate "
                         "(use type = line for a straight path)");
     }
-    return std::make_unique<CircleReference>(start, v, c.getDouble("reference", "w"));
+    return std::make_unique<CircleReference>(start, r.v, r.w);
   }
-  if (type == "line") return std::make_unique<LineReference>(start, v);
-  if (type == "lemniscate") {
+  if (r.type == ReferenceType::kLine) return std::make_unique<LineReference>(start, r.v);
+  if (r.type == ReferenceType::kLemniscate) {
     return std::make_unique<LemniscateReference>(
-        Eigen::Vector2d(c.getDouble("reference", "lemniscate_center_x"),
-                        c.getDouble("reference", "lemniscate_center_y")),
-        c.getDouble("reference", "lemniscate_half_width_m"),
-        c.getDouble("reference", "lemniscate_period_s"),
-        c.getDouble("reference", "lemniscate_rotation_deg") * kDegToRad);
+        Eigen::Vector2d(r.lemniscate_center_x, r.lemniscate_center_y), r.lemniscate_half_width_m,
+        r.lemniscate_period_s, r.lemniscate_rotation_deg * kDegToRad);
   }
   // s_curve: the speed must stay positive, or the heading of eq. 2 is undefined.
-  const double dv = c.getDouble("reference", "s_curve_dv");
-  if (!(v > dv)) {
-    throw ConfigError(c.source() +
-                      " [reference] s_curve needs v > s_curve_dv (v = " + std::to_string(v) +
-                      ", s_curve_dv = " + std::to_string(dv) + "): the speed must stay positive");
+  if (!(r.v > r.s_curve_dv)) {
+    throw ConfigError(
+        c.source() + " [reference] s_curve needs v > s_curve_dv (v = " + std::to_string(r.v) +
+        ", s_curve_dv = " + std::to_string(r.s_curve_dv) + "): the speed must stay positive");
   }
-  return std::make_unique<SCurveReference>(start, v, dv,
-                                           c.getDouble("reference", "s_curve_speed_period_s"),
-                                           c.getDouble("reference", "s_curve_amplitude_m"),
-                                           c.getDouble("reference", "s_curve_wavelength_m"));
+  return std::make_unique<SCurveReference>(start, r.v, r.s_curve_dv, r.s_curve_speed_period_s,
+                                           r.s_curve_amplitude_m, r.s_curve_wavelength_m);
 }
 
 namespace {
@@ -61,7 +57,7 @@ void checkRecordedFeasibility(const Config& c, SampledReference& ref, Scenario& 
   const double dt = s.loop.period_s;
   const double until = s.loop.duration_s;
   FeasibilityReport r = ref.checkFeasibility(v_max, w_max, a_max, dt, until);
-  if (!r.feasible() && c.getBool("reference", "retime_to_limits")) {
+  if (!r.feasible() && referenceOptions(c).retime_to_limits) {
     const double factor = std::max({1.0, r.peak_speed / v_max, r.peak_turn_rate / w_max,
                                     std::sqrt(r.peak_accel / a_max)}) *
                           1.01;
@@ -90,11 +86,12 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
                       " control steps, more than " + std::to_string(kMaxSimulationSteps) +
                       " (they bound a run's time and memory)");
   }
-  s.loop.broadcast.rate_hz = c.getDouble("reference", "broadcast_rate_hz");
-  s.loop.broadcast.latency_s = c.getDouble("reference", "broadcast_latency_s");
-  s.loop.broadcast.extrapolate = c.getBool("reference", "extrapolate");
+  const ReferenceOptions ref = referenceOptions(c);
+  s.loop.broadcast.rate_hz = ref.broadcast_rate_hz;
+  s.loop.broadcast.latency_s = ref.broadcast_latency_s;
+  s.loop.broadcast.extrapolate = ref.extrapolate;
   PlantOptions& p = s.plant;
-  p.initial_pose = startPose(c, "robot");
+  p.initial_pose = robotStartPose(c);
   robotBindings().read(c, p);
   // The simulator applies commands on its 0.5 ms substeps.
   if (std::abs(p.delay_s / 5e-4 - std::round(p.delay_s / 5e-4)) > 1e-6) {
@@ -106,7 +103,7 @@ Scenario buildScenario(const Config& c, const std::function<void(size_t)>& load_
   s.reference = buildReference(c, s.warnings, load_progress);
   if (auto* rec = dynamic_cast<SampledReference*>(s.reference.get())) {
     checkRecordedFeasibility(c, *rec, s);
-    if (rec->duration() < s.loop.duration_s && c.getString("reference", "type") != "quadrotor") {
+    if (rec->duration() < s.loop.duration_s && ref.type != ReferenceType::kQuadrotor) {
       s.warnings.push_back("the recorded reference ends at t = " + std::to_string(rec->duration()) +
                            " s, before simulation.duration_s; the target then stands still");
     }

@@ -106,7 +106,7 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
       warnings.push_back("the UAV exceeded its tilt limit");
     }
     SampledReferenceOptions so;
-    so.stop_speed = c.getDouble("reference", "stop_speed_mps");
+    so.stop_speed = referenceOptions(c).stop_speed_mps;
     return std::make_unique<SampledReference>(
         log.positions, so, "quadrotor " + mission.describe() + ", ground projection");
   } catch (const ConfigError&) {

@@ -39,6 +39,7 @@ TEST(OptionBinding, DefaultStructsAreWhatAnEmptyConfigReadsTo) {
   EXPECT_EQ(readFromEmpty(controllerBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(metricsBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(outputBindings()), Keys{});
+  EXPECT_EQ(readFromEmpty(referenceBindings()), Keys{});
 }
 
 TEST(OptionBinding, TheReadersOfAnEmptyConfigGiveTheDefaultStructs) {
@@ -85,6 +86,14 @@ TEST(OptionBinding, ASetValueReachesItsMember) {
   EXPECT_EQ(controllerOptions(c).type, ControllerType::kMpc);
   EXPECT_FALSE(outputOptions(c).record_timing);
   EXPECT_EQ(outputBindings().differences(outputOptions(c), OutputOptions{}), Keys{"record_timing"});
+  // A recorded path's file is read relative to the config file's folder.
+  const auto dir = std::filesystem::temp_directory_path() / "agtrack_binding_file";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a.ini") << "[reference]\ntype = text\nfile = path.txt\n";
+  const ReferenceOptions r = referenceOptions(Config::fromFile((dir / "a.ini").string()));
+  EXPECT_EQ(r.type, ReferenceType::kText);
+  EXPECT_EQ(r.file, (dir / "path.txt").string());
+  std::filesystem::remove_all(dir);
 }
 
 TEST(OptionBinding, NumbersAreWrittenShortAndReadBackExactly) {
@@ -147,6 +156,7 @@ TEST(OptionBinding, NoReaderNamesABoundOption) {
   expectNamedOnlyByItsBinding(controllerBindings(), files);
   expectNamedOnlyByItsBinding(metricsBindings(), files);
   expectNamedOnlyByItsBinding(outputBindings(), files);
+  expectNamedOnlyByItsBinding(referenceBindings(), files);
 }
 
 TEST(OptionBinding, EveryRegistryRowIsDeclaredOnce) {
