@@ -134,6 +134,25 @@ class OptionBindings {
         });
   }
 
+  /// A list of any length: a vector (cols = 0) or a matrix of `cols` columns and any number of
+  /// rows (at most kMaxListRows), every entry in [lo, hi].
+  OptionBindings& list(const char* key, Eigen::MatrixXd S::*member, int cols, double lo, double hi,
+                       const char* help) {
+    OptionDef d = row(key, cols == 0 ? OptionKind::kVector : OptionKind::kMatrix, help);
+    d.cols = cols;
+    d.min = lo;
+    d.max = hi;
+    return add(
+        d, [member, cols](const S& s) { return formatOptionMatrix(s.*member, cols == 0); },
+        [member, cols](const Config& c, const OptionDef& def, S& s) {
+          if (cols == 0) {
+            s.*member = c.getVector(def.section, def.key);
+          } else {
+            s.*member = c.getMatrix(def.section, def.key);
+          }
+        });
+  }
+
   /// A row whose value is no member of S (read where it is used); declared here so that the
   /// section keeps one list in the registry's order.
   OptionBindings& unbound(OptionDef d) { return custom(std::move(d), nullptr, nullptr); }

@@ -471,6 +471,48 @@ OptionBindings<ReferenceOptions> makeReferenceBindings() {
   return b;
 }
 
+OptionBindings<UavOptions> makeUavBindings() {
+  using O = UavOptions;
+  OptionBindings<O> b("uav");
+  b.choice("mission", &O::mission,
+           {{"circle", UavMissionType::kCircle},
+            {"figure8", UavMissionType::kFigure8},
+            {"waypoints", UavMissionType::kWaypoints},
+            {"hover", UavMissionType::kHover}},
+           "flight after take-off and hover: circle, figure8, waypoints or hover");
+  b.number("altitude_m", &O::altitude_m, 1e-2, 1000, "flight altitude [m]");
+  b.number("climb_rate_mps", &O::climb_rate_mps, 1e-2, 100, "take-off climb speed [m/s]");
+  b.number("hover_s", &O::hover_s, 0, 1e5, "hover at altitude before the pattern [s]");
+  b.number("center_x", &O::center_x, -kMaxOptionCoordinate, kMaxOptionCoordinate,
+           "circle / figure-8 centre x [m]");
+  b.number("center_y", &O::center_y, -kMaxOptionCoordinate, kMaxOptionCoordinate,
+           "circle / figure-8 centre y [m]");
+  b.number("radius_m", &O::radius_m, 1e-2, 1e6, "circle radius [m]");
+  b.number("speed_mps", &O::speed_mps, 1e-2, 100, "circle speed / waypoint cruise speed [m/s]");
+  b.number("laps", &O::laps, 1e-2, 1e4, "circle / figure-8 laps");
+  b.number("max_accel_mps2", &O::max_accel_mps2, 1e-2, 100, "set-point acceleration bound [m/s^2]");
+  b.number("half_width_m", &O::half_width_m, 1e-2, 1e6, "figure-8 half width [m]");
+  b.number("period_s", &O::period_s, 0.1, 1e6, "figure-8 period [s]");
+  b.list("waypoints", &O::waypoints, 3, -kMaxOptionCoordinate, kMaxOptionCoordinate,
+         "waypoints, one row x y z [m] each");
+  b.number("dwell_s", &O::dwell_s, 0, 1e5, "hover at each waypoint [s]");
+  b.number("mass_kg", &O::mass_kg, 1e-2, 1000, "quadrotor mass [kg]");
+  b.number("max_tilt_deg", &O::max_tilt_deg, 1, 80, "tilt limit of the attitude set point [deg]");
+  b.number("integration_rate_hz", &O::integration_rate_hz, 10, 1e4,
+           "RK4 rate of the flight model [Hz]");
+  b.number("output_rate_hz", &O::output_rate_hz, 1, 1000,
+           "rate of the logged flight, the reference samples [Hz] (divides the integration "
+           "rate)");
+  b.choice("yaw", &O::yaw, {{"fixed", UavYaw::kFixed}, {"face_travel", UavYaw::kFaceTravel}},
+           "yaw: fixed (0) or face_travel");
+  b.list("wind_amplitude_n", &O::wind_amplitude_n, 3, -100, 100,
+         "harmonic wind force amplitudes [N]: one row x y z per harmonic");
+  b.list("wind_omega_radps", &O::wind_omega_radps, 0, 0, 1e4,
+         "harmonic wind frequencies [rad/s], one per row of wind_amplitude_n");
+  b.matrix("wind_noise_std_n", &O::wind_noise_std_n, 0, 100, "white wind force std per axis [N]");
+  return b;
+}
+
 }  // namespace
 
 std::string formatOptionNumber(double value) {
@@ -554,5 +596,7 @@ const OptionBindings<OutputOptions>& outputBindings() {
 const OptionBindings<ReferenceOptions>& referenceBindings() {
   return once<ReferenceOptions, makeReferenceBindings>();
 }
+
+const OptionBindings<UavOptions>& uavBindings() { return once<UavOptions, makeUavBindings>(); }
 
 }  // namespace agtrack

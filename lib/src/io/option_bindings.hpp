@@ -39,6 +39,8 @@ const OptionBindings<MetricsOptions>& metricsBindings();
 const OptionBindings<OutputOptions>& outputBindings();
 /// [reference]; `file` is read as a path relative to the config file's folder.
 const OptionBindings<ReferenceOptions>& referenceBindings();
+/// [uav].
+const OptionBindings<UavOptions>& uavBindings();
 
 /// The struct `bindings` fill from `config`.
 template <class S>
@@ -59,5 +61,6 @@ inline OutputOptions outputOptions(const Config& c) { return readOptions(c, outp
 inline ReferenceOptions referenceOptions(const Config& c) {
   return readOptions(c, referenceBindings());
 }
+inline UavOptions uavOptions(const Config& c) { return readOptions(c, uavBindings()); }
 
 }  // namespace agtrack

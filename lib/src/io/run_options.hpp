@@ -4,6 +4,7 @@
 // ([metrics]) and the outputs ([output]). Bound to their rows in io/option_bindings.cpp; the
 // defaults here are the documented ones (doc/options.md is printed from them).
 
+#include <Eigen/Core>
 #include <string>
 
 namespace agtrack {
@@ -66,6 +67,38 @@ struct ReferenceOptions {
   double broadcast_rate_hz = 0;
   double broadcast_latency_s = 0;
   bool extrapolate = true;
+};
+
+enum class UavMissionType { kCircle, kFigure8, kWaypoints, kHover };
+enum class UavYaw { kFixed, kFaceTravel };
+
+/// [uav]: the quadrotor's mission after take-off and hover, its airframe and its wind.
+struct UavOptions {
+  UavMissionType mission = UavMissionType::kCircle;
+  double altitude_m = 1.5;
+  double climb_rate_mps = 0.5;
+  double hover_s = 3;
+  double center_x = 0;
+  double center_y = 0.8;
+  double radius_m = 0.8;
+  double speed_mps = 0.3;
+  double laps = 10;
+  double max_accel_mps2 = 0.5;
+  double half_width_m = 1;
+  double period_s = 30;
+  /// One row x y z [m] per waypoint.
+  Eigen::MatrixXd waypoints =
+      (Eigen::MatrixXd(4, 3) << 1, 0, 1.5, 1, 1, 1.5, 0, 1, 1.5, 0, 0, 1.5).finished();
+  double dwell_s = 0;
+  double mass_kg = 1.2;
+  double max_tilt_deg = 25;
+  double integration_rate_hz = 500;
+  double output_rate_hz = 50;
+  UavYaw yaw = UavYaw::kFixed;
+  /// One row x y z [N] per harmonic, with the frequency of the same entry of wind_omega_radps.
+  Eigen::MatrixXd wind_amplitude_n = Eigen::MatrixXd::Zero(1, 3);
+  Eigen::MatrixXd wind_omega_radps = Eigen::MatrixXd::Constant(1, 1, 0.5);  ///< a vector
+  Eigen::Vector3d wind_noise_std_n = Eigen::Vector3d::Zero();
 };
 
 }  // namespace agtrack

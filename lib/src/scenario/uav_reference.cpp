@@ -11,55 +11,55 @@ namespace agtrack {
 
 namespace {
 
-Mission missionFromConfig(const Config& c) {
+Mission missionFromOptions(const UavOptions& u) {
   TakeoffOptions take;
-  take.altitude_m = c.getDouble("uav", "altitude_m");
-  take.climb_rate = c.getDouble("uav", "climb_rate_mps");
-  take.hover_s = c.getDouble("uav", "hover_s");
-  const Eigen::Vector2d center(c.getDouble("uav", "center_x"), c.getDouble("uav", "center_y"));
-  const std::string type = c.getString("uav", "mission");
-  if (type == "circle") {
+  take.altitude_m = u.altitude_m;
+  take.climb_rate = u.climb_rate_mps;
+  take.hover_s = u.hover_s;
+  const Eigen::Vector2d center(u.center_x, u.center_y);
+  if (u.mission == UavMissionType::kCircle) {
     CircleOptions o;
     o.center = center;
-    o.radius_m = c.getDouble("uav", "radius_m");
-    o.speed = c.getDouble("uav", "speed_mps");
-    o.laps = c.getDouble("uav", "laps");
-    o.max_accel = c.getDouble("uav", "max_accel_mps2");
+    o.radius_m = u.radius_m;
+    o.speed = u.speed_mps;
+    o.laps = u.laps;
+    o.max_accel = u.max_accel_mps2;
     return Mission::circle(take, o);
   }
-  if (type == "figure8") {
+  if (u.mission == UavMissionType::kFigure8) {
     Figure8Options o;
     o.center = center;
-    o.half_width_m = c.getDouble("uav", "half_width_m");
-    o.period_s = c.getDouble("uav", "period_s");
-    o.laps = c.getDouble("uav", "laps");
+    o.half_width_m = u.half_width_m;
+    o.period_s = u.period_s;
+    o.laps = u.laps;
     return Mission::figure8(take, o);
   }
-  if (type == "waypoints") {
+  if (u.mission == UavMissionType::kWaypoints) {
     WaypointOptions o;
-    const Eigen::MatrixXd w = c.getMatrix("uav", "waypoints");
-    for (Eigen::Index i = 0; i < w.rows(); ++i) o.waypoints.emplace_back(w.row(i).transpose());
-    o.cruise_speed = c.getDouble("uav", "speed_mps");
-    o.max_accel = c.getDouble("uav", "max_accel_mps2");
-    o.dwell_s = c.getDouble("uav", "dwell_s");
+    for (Eigen::Index i = 0; i < u.waypoints.rows(); ++i) {
+      o.waypoints.emplace_back(u.waypoints.row(i).transpose());
+    }
+    o.cruise_speed = u.speed_mps;
+    o.max_accel = u.max_accel_mps2;
+    o.dwell_s = u.dwell_s;
     return Mission::waypoints(take, o);
   }
   return Mission::hover(center, take);
 }
 
-FlightOptions flightOptionsFromConfig(const Config& c, double duration_s) {
+FlightOptions flightOptionsFrom(const Config& c, const UavOptions& u, double duration_s) {
   FlightOptions f;
-  f.params.mass_kg = c.getDouble("uav", "mass_kg");
+  f.params.mass_kg = u.mass_kg;
   f.params.max_thrust_n = 2.5 * f.params.mass_kg * f.params.gravity;  // thrust-to-weight 2.5
-  f.integration_rate_hz = c.getDouble("uav", "integration_rate_hz");
-  f.output_rate_hz = c.getDouble("uav", "output_rate_hz");
+  f.integration_rate_hz = u.integration_rate_hz;
+  f.output_rate_hz = u.output_rate_hz;
   f.duration_s = duration_s;
   f.seed = static_cast<unsigned>(simulationOptions(c).seed);
-  f.max_tilt_deg = c.getDouble("uav", "max_tilt_deg");
-  f.yaw_mode = c.getString("uav", "yaw") == "fixed" ? YawMode::kFixed : YawMode::kFaceTravel;
+  f.max_tilt_deg = u.max_tilt_deg;
+  f.yaw_mode = u.yaw == UavYaw::kFixed ? YawMode::kFixed : YawMode::kFaceTravel;
   // Multi-harmonic wind (eq. 14 style): one row of amplitudes per frequency.
-  const Eigen::MatrixXd amp = c.getMatrix("uav", "wind_amplitude_n");
-  const Eigen::VectorXd omega = c.getVector("uav", "wind_omega_radps");
+  const Eigen::MatrixXd& amp = u.wind_amplitude_n;
+  const Eigen::VectorXd omega = u.wind_omega_radps.reshaped();
   if (amp.rows() != omega.size()) {
     throw ConfigError(c.source() + " [uav] wind_amplitude_n has " + std::to_string(amp.rows()) +
                       " rows but wind_omega_radps " + std::to_string(omega.size()) +
@@ -72,7 +72,7 @@ FlightOptions flightOptionsFromConfig(const Config& c, double duration_s) {
     h.omega_rad_s = omega(i);
     f.wind.harmonics.push_back(h);
   }
-  f.wind.noise_std_n = c.getVector("uav", "wind_noise_std_n");
+  f.wind.noise_std_n = u.wind_noise_std_n;
   return f;
 }
 
@@ -80,8 +80,9 @@ FlightOptions flightOptionsFromConfig(const Config& c, double duration_s) {
 
 std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
                                                           std::vector<std::string>& warnings) {
-  const double integration = c.getDouble("uav", "integration_rate_hz");
-  const double output = c.getDouble("uav", "output_rate_hz");
+  const UavOptions u = uavOptions(c);
+  const double integration = u.integration_rate_hz;
+  const double output = u.output_rate_hz;
   const double ratio = integration / output;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1) {
     throw ConfigError(c.source() + " [uav] output_rate_hz = " + std::to_string(output) +
@@ -96,13 +97,13 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
                       std::to_string(kMaxPathSamples) + ": lower the rate or the duration");
   }
   try {
-    const Mission mission = missionFromConfig(c);
-    const FlightLog log = simulateFlight(mission, flightOptionsFromConfig(c, duration));
+    const Mission mission = missionFromOptions(u);
+    const FlightLog log = simulateFlight(mission, flightOptionsFrom(c, u, duration));
     if (mission.duration() < simulationOptions(c).duration_s) {
       warnings.push_back("the UAV mission ends at t = " + std::to_string(mission.duration()) +
                          " s, before simulation.duration_s; the UAV then hovers");
     }
-    if (log.max_tilt_reached_rad > c.getDouble("uav", "max_tilt_deg") * kDegToRad * 1.02) {
+    if (log.max_tilt_reached_rad > u.max_tilt_deg * kDegToRad * 1.02) {
       warnings.push_back("the UAV exceeded its tilt limit");
     }
     SampledReferenceOptions so;

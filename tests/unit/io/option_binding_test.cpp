@@ -40,6 +40,7 @@ TEST(OptionBinding, DefaultStructsAreWhatAnEmptyConfigReadsTo) {
   EXPECT_EQ(readFromEmpty(metricsBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(outputBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(referenceBindings()), Keys{});
+  EXPECT_EQ(readFromEmpty(uavBindings()), Keys{});
 }
 
 TEST(OptionBinding, TheReadersOfAnEmptyConfigGiveTheDefaultStructs) {
@@ -94,6 +95,13 @@ TEST(OptionBinding, ASetValueReachesItsMember) {
   EXPECT_EQ(r.type, ReferenceType::kText);
   EXPECT_EQ(r.file, (dir / "path.txt").string());
   std::filesystem::remove_all(dir);
+  // Lists of any length keep their shape: waypoints N x 3, frequencies a vector.
+  c.set("uav.waypoints=[1 2 3; 4 5 6]");
+  c.set("uav.wind_omega_radps=[0.5 1 2]");
+  const UavOptions uav = uavOptions(c);
+  EXPECT_EQ(uav.waypoints.rows(), 2);
+  EXPECT_EQ(uav.waypoints(1, 2), 6.0);
+  EXPECT_EQ(uav.wind_omega_radps.size(), 3);
 }
 
 TEST(OptionBinding, NumbersAreWrittenShortAndReadBackExactly) {
@@ -157,6 +165,7 @@ TEST(OptionBinding, NoReaderNamesABoundOption) {
   expectNamedOnlyByItsBinding(metricsBindings(), files);
   expectNamedOnlyByItsBinding(outputBindings(), files);
   expectNamedOnlyByItsBinding(referenceBindings(), files);
+  expectNamedOnlyByItsBinding(uavBindings(), files);
 }
 
 TEST(OptionBinding, EveryRegistryRowIsDeclaredOnce) {
