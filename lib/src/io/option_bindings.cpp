@@ -513,6 +513,29 @@ OptionBindings<UavOptions> makeUavBindings() {
   return b;
 }
 
+// Live mode (agtrack live / agtrack plant): ZeroMQ endpoints, topics and the link's safety.
+OptionBindings<LiveOptions> makeLiveBindings() {
+  using O = LiveOptions;
+  OptionBindings<O> b("live");
+  b.text("pose_endpoint", &O::pose_endpoint,
+         "HOST:PORT (TCP) of the AMR pose stream (the plant binds a PUB, live connects a SUB)");
+  b.text("target_endpoint", &O::target_endpoint,
+         "HOST:PORT (TCP) of the UAV state stream (the plant binds a PUB, live connects a SUB)");
+  b.text("command_endpoint", &O::command_endpoint,
+         "HOST:PORT (TCP) of the velocity commands (live binds a PUB, the plant connects a SUB)");
+  b.text("pose_topic", &O::pose_topic, "topic frame of the pose messages (1-64 printable chars)");
+  b.text("target_topic", &O::target_topic,
+         "topic frame of the UAV state messages; also their required sensorLabel");
+  b.text("command_topic", &O::command_topic, "topic frame of the command messages");
+  b.number("timeout_s", &O::timeout_s, 0, 60,
+           "no fresh pose or target for this long: send the stop command [s]", true);
+  b.number("give_up_s", &O::give_up_s, 0, 3600,
+           "no fresh pose or target for this long: exit [s] (>= timeout_s)", true);
+  b.number("max_message_bytes", &O::max_message_bytes, 0, 16777216,
+           "larger messages are dropped as malformed [bytes]", true);
+  return b;
+}
+
 }  // namespace
 
 std::string formatOptionNumber(double value) {
@@ -598,5 +621,7 @@ const OptionBindings<ReferenceOptions>& referenceBindings() {
 }
 
 const OptionBindings<UavOptions>& uavBindings() { return once<UavOptions, makeUavBindings>(); }
+
+const OptionBindings<LiveOptions>& liveBindings() { return once<LiveOptions, makeLiveBindings>(); }
 
 }  // namespace agtrack

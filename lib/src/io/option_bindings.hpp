@@ -41,6 +41,8 @@ const OptionBindings<OutputOptions>& outputBindings();
 const OptionBindings<ReferenceOptions>& referenceBindings();
 /// [uav].
 const OptionBindings<UavOptions>& uavBindings();
+/// [live].
+const OptionBindings<LiveOptions>& liveBindings();
 
 /// The struct `bindings` fill from `config`.
 template <class S>
@@ -62,5 +64,6 @@ inline ReferenceOptions referenceOptions(const Config& c) {
   return readOptions(c, referenceBindings());
 }
 inline UavOptions uavOptions(const Config& c) { return readOptions(c, uavBindings()); }
+inline LiveOptions liveOptions(const Config& c) { return readOptions(c, liveBindings()); }
 
 }  // namespace agtrack

@@ -1,5 +1,6 @@
 #pragma once
-// The option table itself (private): one entry per accepted key.
+// The option table itself (private): one entry per accepted key, in the order of the
+// effective config.ini, assembled from the bindings of io/option_bindings.hpp.
 
 #include <vector>
 
@@ -8,7 +9,7 @@
 
 namespace agtrack {
 
-/// Harmonic blocks a config may define ([disturbance] Z1..Z12, ...).
+/// Harmonic blocks a config may define: rows of [disturbance] and [observer] z, m, freq_radps.
 inline constexpr int kMaxHarmonicBlocks = kMaxHarmonics;
 
 std::vector<OptionDef> buildOptionTable();

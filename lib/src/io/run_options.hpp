@@ -101,4 +101,18 @@ struct UavOptions {
   Eigen::Vector3d wind_noise_std_n = Eigen::Vector3d::Zero();
 };
 
+/// [live]: agtrack live / agtrack plant, ZeroMQ endpoints (HOST:PORT as written), topics and
+/// the link's safety (live/zmq_link.hpp checks and converts them).
+struct LiveOptions {
+  std::string pose_endpoint = "127.0.0.1:5601";
+  std::string target_endpoint = "127.0.0.1:5602";
+  std::string command_endpoint = "127.0.0.1:5603";
+  std::string pose_topic = "AMR_POSE";
+  std::string target_topic = "UAV_POSE";
+  std::string command_topic = "CMD_VEL";
+  double timeout_s = 0.25;
+  double give_up_s = 5;
+  double max_message_bytes = 65536;
+};
+
 }  // namespace agtrack

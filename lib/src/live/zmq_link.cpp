@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "io/allocation_cap.hpp"
+#include "io/option_bindings.hpp"
 
 namespace agtrack::live {
 
@@ -122,8 +123,7 @@ namespace {
 
 // HOST:PORT (TCP). ZeroMQ's tcp://HOST:PORT cannot be written in an ini file, where `//`
 // starts a comment.
-std::string endpoint(const Config& c, const std::string& key) {
-  const std::string e = c.getString("live", key);
+std::string endpoint(const Config& c, const std::string& key, const std::string& e) {
   const auto colon = e.rfind(':');
   const std::string host = colon == std::string::npos ? "" : e.substr(0, colon);
   const std::string port = colon == std::string::npos ? "" : e.substr(colon + 1);
@@ -141,8 +141,7 @@ std::string endpoint(const Config& c, const std::string& key) {
   return "tcp://" + e;
 }
 
-std::string topic(const Config& c, const std::string& key) {
-  const std::string t = c.getString("live", key);
+std::string topic(const Config& c, const std::string& key, const std::string& t) {
   bool printable = !t.empty() && t.size() <= 64;
   for (const char ch : t) printable = printable && ch > ' ' && ch < 127;
   if (!printable) {
@@ -155,16 +154,17 @@ std::string topic(const Config& c, const std::string& key) {
 }  // namespace
 
 LiveSettings liveSettingsFromConfig(const Config& c) {
+  const LiveOptions o = liveOptions(c);
   LiveSettings s;
-  s.pose_endpoint = endpoint(c, "pose_endpoint");
-  s.target_endpoint = endpoint(c, "target_endpoint");
-  s.command_endpoint = endpoint(c, "command_endpoint");
-  s.pose_topic = topic(c, "pose_topic");
-  s.target_topic = topic(c, "target_topic");
-  s.command_topic = topic(c, "command_topic");
-  s.timeout_s = c.getDouble("live", "timeout_s");
-  s.give_up_s = c.getDouble("live", "give_up_s");
-  s.max_message_bytes = static_cast<std::size_t>(c.getDouble("live", "max_message_bytes"));
+  s.pose_endpoint = endpoint(c, "pose_endpoint", o.pose_endpoint);
+  s.target_endpoint = endpoint(c, "target_endpoint", o.target_endpoint);
+  s.command_endpoint = endpoint(c, "command_endpoint", o.command_endpoint);
+  s.pose_topic = topic(c, "pose_topic", o.pose_topic);
+  s.target_topic = topic(c, "target_topic", o.target_topic);
+  s.command_topic = topic(c, "command_topic", o.command_topic);
+  s.timeout_s = o.timeout_s;
+  s.give_up_s = o.give_up_s;
+  s.max_message_bytes = static_cast<std::size_t>(o.max_message_bytes);
   if (s.give_up_s < s.timeout_s) {
     throw ConfigError(c.source() + " [live] give_up_s = " + std::to_string(s.give_up_s) +
                       ": must be at least timeout_s = " + std::to_string(s.timeout_s));

@@ -41,6 +41,7 @@ TEST(OptionBinding, DefaultStructsAreWhatAnEmptyConfigReadsTo) {
   EXPECT_EQ(readFromEmpty(outputBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(referenceBindings()), Keys{});
   EXPECT_EQ(readFromEmpty(uavBindings()), Keys{});
+  EXPECT_EQ(readFromEmpty(liveBindings()), Keys{});
 }
 
 TEST(OptionBinding, TheReadersOfAnEmptyConfigGiveTheDefaultStructs) {
@@ -166,6 +167,7 @@ TEST(OptionBinding, NoReaderNamesABoundOption) {
   expectNamedOnlyByItsBinding(outputBindings(), files);
   expectNamedOnlyByItsBinding(referenceBindings(), files);
   expectNamedOnlyByItsBinding(uavBindings(), files);
+  expectNamedOnlyByItsBinding(liveBindings(), files);
 }
 
 TEST(OptionBinding, EveryRegistryRowIsDeclaredOnce) {
