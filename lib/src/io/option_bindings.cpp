@@ -14,9 +14,9 @@ OptionDef unboundRow(const char* key, OptionKind kind, const char* def, const ch
 }
 
 // The bindings `Make` builds, built once.
-template <class S, OptionBindings<S> (*Make)()>
-const OptionBindings<S>& once() {
-  static const OptionBindings<S> kBindings = Make();
+template <auto Make>
+const auto& once() {
+  static const auto kBindings = Make();
   return kBindings;
 }
 
@@ -574,54 +574,31 @@ std::string formatOptionMatrix(const Eigen::MatrixXd& value, bool vector) {
   return s + "]";
 }
 
-const OptionBindings<PlantOptions>& robotBindings() {
-  return once<PlantOptions, makeRobotBindings>();
-}
-
-const OptionBindings<MpcOptions>& mpcBindings() { return once<MpcOptions, makeMpcBindings>(); }
-
-const OptionBindings<KanayamaGains>& kanayamaBindings() {
-  return once<KanayamaGains, makeKanayamaBindings>();
-}
-
+const OptionBindings<PlantOptions>& robotBindings() { return once<makeRobotBindings>(); }
+const OptionBindings<MpcOptions>& mpcBindings() { return once<makeMpcBindings>(); }
+const OptionBindings<KanayamaGains>& kanayamaBindings() { return once<makeKanayamaBindings>(); }
 const OptionBindings<PoseEstimatorOptions>& estimatorBindings() {
-  return once<PoseEstimatorOptions, makeEstimatorBindings>();
+  return once<makeEstimatorBindings>();
 }
-
-const OptionBindings<ObserverOptions>& observerBindings() {
-  return once<ObserverOptions, makeObserverBindings>();
-}
-
+const OptionBindings<ObserverOptions>& observerBindings() { return once<makeObserverBindings>(); }
 const OptionBindings<DisturbanceOptions>& disturbanceBindings() {
-  return once<DisturbanceOptions, makeDisturbanceBindings>();
+  return once<makeDisturbanceBindings>();
 }
-
 const OptionBindings<UnmodeledDisturbance>& unmodeledDisturbanceBindings() {
-  return once<UnmodeledDisturbance, makeUnmodeledDisturbanceBindings>();
+  return once<makeUnmodeledDisturbanceBindings>();
 }
-
 const OptionBindings<SimulationOptions>& simulationBindings() {
-  return once<SimulationOptions, makeSimulationBindings>();
+  return once<makeSimulationBindings>();
 }
-
 const OptionBindings<ControllerOptions>& controllerBindings() {
-  return once<ControllerOptions, makeControllerBindings>();
+  return once<makeControllerBindings>();
 }
-
-const OptionBindings<MetricsOptions>& metricsBindings() {
-  return once<MetricsOptions, makeMetricsBindings>();
-}
-
-const OptionBindings<OutputOptions>& outputBindings() {
-  return once<OutputOptions, makeOutputBindings>();
-}
-
+const OptionBindings<MetricsOptions>& metricsBindings() { return once<makeMetricsBindings>(); }
+const OptionBindings<OutputOptions>& outputBindings() { return once<makeOutputBindings>(); }
 const OptionBindings<ReferenceOptions>& referenceBindings() {
-  return once<ReferenceOptions, makeReferenceBindings>();
+  return once<makeReferenceBindings>();
 }
-
-const OptionBindings<UavOptions>& uavBindings() { return once<UavOptions, makeUavBindings>(); }
-
-const OptionBindings<LiveOptions>& liveBindings() { return once<LiveOptions, makeLiveBindings>(); }
+const OptionBindings<UavOptions>& uavBindings() { return once<makeUavBindings>(); }
+const OptionBindings<LiveOptions>& liveBindings() { return once<makeLiveBindings>(); }
 
 }  // namespace agtrack
