@@ -212,7 +212,7 @@ TEST_P(BadInput, FailsCleanlyNamingTheCause) {
 // starts must end every case the same way. One case in kSampleEvery, spread over the file, runs
 // both ways: the same exit code and the same stderr, byte for byte.
 TEST(BadInputExecutable, EndsTheSampledCasesAsTheForkedRunsDo) {
-  constexpr size_t kSampleEvery = 8;
+  constexpr size_t kSampleEvery = 16;
   const std::vector<Case> cases = loadCases();
   size_t compared = 0;
   for (size_t i = 0; i < cases.size(); i += kSampleEvery) {

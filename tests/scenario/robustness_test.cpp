@@ -129,17 +129,22 @@ TEST(PlannedFeedforward, PaperConfigWithTheObserverIsNoWorseThanWithout) {
   c.set("simulation.duration_s=40");
   c.set("metrics.steady_state_start_s=20");
   const RunOutcome planned = runScenario(c);
+  // Post-solve feed-forward clips from the first seconds on: 20 s show it (measured 542 clipped
+  // steps in 20 s, 1067 in 40 s).
   Config post = c;
   post.set("mpc.feedforward=post");
+  post.set("simulation.duration_s=20");
+  post.set("metrics.steady_state_start_s=10");
   const RunOutcome clipped = runScenario(post);
   const double alone = ssError(mpcAlone(c));
   const double with = planned.metrics.get("rms_position_error_m_ss");
-  std::printf("paper config: MPC+DO planned %.1f mm, post %.1f mm, MPC alone %.1f mm\n", with * 1e3,
-              clipped.metrics.get("rms_position_error_m_ss") * 1e3, alone * 1e3);
-  EXPECT_LE(with, alone);  // measured 26.6 against 28.6 mm (post: 524 mm)
+  std::printf(
+      "paper config: MPC+DO planned %.1f mm, MPC alone %.1f mm (20-40 s); post %.1f mm (10-20 s)\n",
+      with * 1e3, alone * 1e3, clipped.metrics.get("rms_position_error_m_ss") * 1e3);
+  EXPECT_LE(with, alone);  // measured 26.6 against 28.6 mm (post: 524 mm over 20-40 s)
   // Planned: the MPC bounds the applied command, so nothing is clipped after the solve.
   EXPECT_EQ(planned.metrics.get("feedforward_clipped_steps"), 0.0);
-  EXPECT_GT(clipped.metrics.get("feedforward_clipped_steps"), 300.0);  // measured 1067
+  EXPECT_GT(clipped.metrics.get("feedforward_clipped_steps"), 150.0);  // measured 542
   for (const auto& r : planned.records) {
     ASSERT_LE(std::abs(r.command(0)), 0.1 + 1e-9) << "t = " << r.t;
     ASSERT_LE(std::abs(r.command(1)), 0.1 + 1e-9) << "t = " << r.t;
