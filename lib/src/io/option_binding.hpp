@@ -13,6 +13,7 @@
 
 #include "agtrack/io/config.hpp"
 #include "agtrack/io/options.hpp"
+#include "agtrack/io/path_loader.hpp"
 
 namespace agtrack {
 
@@ -22,9 +23,8 @@ std::string formatOptionNumber(double value);
 /// "[a b c]" (a vector) or "[a b; c d]" (a matrix) of formatOptionNumber entries.
 std::string formatOptionMatrix(const Eigen::MatrixXd& value, bool vector);
 
-/// Largest coordinate an option accepts [m]: 10,000 km covers UTM coordinates (recorded paths
-/// have the same bound, path_loader).
-inline constexpr double kMaxOptionCoordinate = 1e7;
+/// Largest coordinate an option accepts [m]: the bound of a recorded path's coordinates.
+inline constexpr double kMaxOptionCoordinate = kMaxPathCoordinate;
 
 /// A registry row without range ("" section: set by the OptionBindings it goes into).
 inline OptionDef optionRow(const std::string& section, const char* key, OptionKind kind,

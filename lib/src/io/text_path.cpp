@@ -48,9 +48,8 @@ const TextLayout* layoutOf(int columns) {
 
 }  // namespace
 
-// Magnitudes beyond these are no recording of a robot or a UAV (and would overflow the
-// arithmetic of speeds, retiming and plots): 10,000 km covers UTM coordinates, 1e10 s UNIX time.
-constexpr double kMaxPathCoordinate = 1e7;
+// Times beyond this are no recording of a robot or a UAV: 1e10 s covers UNIX time (coordinates:
+// kMaxPathCoordinate).
 constexpr double kMaxPathTime = 1e10;
 // Samples closer than this in time count as a repeated timestamp.
 constexpr double kMinSampleSpacing = 1e-6;

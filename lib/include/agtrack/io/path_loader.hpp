@@ -18,6 +18,9 @@ class DataError : public std::runtime_error {
 
 /// Most samples a recorded path may have (bounds the memory of the reference built from it).
 inline constexpr size_t kMaxPathSamples = 2000000;
+/// Largest coordinate of a recorded path [m], and of a position an option gives: 10,000 km
+/// covers UTM coordinates (and keeps speeds, retiming and plots finite).
+inline constexpr double kMaxPathCoordinate = 1e7;
 
 struct PathLoadOptions {
   /// Sensor label to select in observations-only rawlogs ("" = the only pose stream present).
