@@ -90,8 +90,9 @@ if(AGTRACK_BUILD_TESTS)
   endif()
 endif()
 
-# The bad-input corpus (bad_input/cases.txt) and the output-folder races and kills: the agtrack
-# executable run as a child process under a time and memory limit.
+# The bad-input corpus (bad_input/cases.txt: the engine's main in a forked child, a sample also
+# through the executable) and the output-folder races and kills (the executable), each child
+# under a time and memory limit.
 if(AGTRACK_BUILD_TESTS)
   agtrack_test_target(agtrack_bad_input_tests ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.cpp
                       PER_SUITE)

@@ -36,6 +36,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Entries of /proc/self/task: the threads of this process.
+long threadCount() {
+  long n = 0;
+  for ([[maybe_unused]] const auto& task : fs::directory_iterator("/proc/self/task")) ++n;
+  return n;
+}
+
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -76,9 +83,15 @@ void prepareChild(const fs::path& cwd, const fs::path& err_file, const ProcessLi
 [[noreturn]] void runEngineMain(const std::vector<std::string>& args) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
-  const int code = agtrack::runApp(args, std::cout, std::cerr);
+  int code = 0;
+  try {
+    code = agtrack::runApp(args, std::cout, std::cerr);
+  } catch (...) {
+    std::abort();  // what an exception escaping the engine's main does (std::terminate)
+  }
   std::cout.flush();
   std::cerr.flush();
+  std::fflush(nullptr);
 #ifdef AGTRACK_TEST_ASAN
   __lsan_do_leak_check();
 #endif
@@ -92,6 +105,12 @@ AppProcess::AppProcess(const std::vector<std::string>& args, const fs::path& cwd
     : limits_(limits) {
   static int counter = 0;
   err_file_ = cwd / (".stderr_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+  // The child runs the engine's code without exec: sound only while this process has one
+  // thread (no lock held by another thread, no other thread's allocations for the leak check).
+  if (launch == Launch::kForkedLibrary && threadCount() != 1) {
+    throw std::runtime_error("Launch::kForkedLibrary from a process with " +
+                             std::to_string(threadCount()) + " threads");
+  }
   // Nothing buffered here may be written twice, by this process and by the child.
   std::cout.flush();
   std::cerr.flush();

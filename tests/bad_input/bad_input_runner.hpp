@@ -1,6 +1,7 @@
 #pragma once
-// Runs the agtrack executable on hostile input under a wall-time and memory limit, the way a
-// user would meet it: a separate process, its exit status, stderr and peak resident memory.
+// Runs agtrack on hostile input under a wall-time and memory limit, in a separate process as a
+// user would meet it: its exit status, stderr and peak resident memory. The child is the built
+// executable or the engine's main in a fork of this process (Launch).
 
 #include <filesystem>
 #include <string>
@@ -17,7 +18,9 @@ enum class Launch { kExecutable, kForkedLibrary };
 
 struct ProcessLimits {
   double timeout_s = 10.0;
-  long max_address_space_mb = 1024;  ///< RLIMIT_AS; ignored under AddressSanitizer (see .cpp)
+  /// RLIMIT_AS of the whole child, ignored under AddressSanitizer (see .cpp). A forked child's
+  /// address space holds this process's mappings too: the engine's libraries plus GoogleTest.
+  long max_address_space_mb = 1024;
 };
 
 struct ProcessResult {

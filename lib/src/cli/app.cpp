@@ -46,8 +46,8 @@ int runCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
   // older finished run there loses its marker before this one starts.
   const RunFolderLock folder(out_dir);
   // The run streams into the folder as it goes; its outputs are in place once finish() returns.
-  RunOutputWriter outputs(out_dir, config.effectiveIni(), outputOptions(config).rawlog,
-                          outputOptions(config).plots);
+  const OutputOptions written = outputOptions(config);
+  RunOutputWriter outputs(out_dir, config.effectiveIni(), written.rawlog, written.plots);
   RunOutcome run =
       runScenario(config, progress, loading, [&outputs](const StepRecord& r) { outputs.add(r); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -15,12 +15,11 @@ namespace agtrack {
 
 namespace {
 
-constexpr int kMaxBlocks = kMaxHarmonics;  // rows of disturbance.zeta0
-constexpr int kMaxSeed = 2147483647;       // simulation.seed range
+constexpr int kMaxSeed = 2147483647;  // simulation.seed range
 
 struct RunDraws {
   double dx, dy, dtheta_deg;
-  std::array<double, kMaxBlocks> phase;
+  std::array<double, kMaxHarmonics> phase;
   int seed;
 };
 

@@ -11,6 +11,7 @@
 #include "agtrack/io/options.hpp"
 #include "ini_lines.hpp"
 #include "input_file.hpp"
+#include "options_table.hpp"
 
 namespace agtrack {
 
@@ -158,6 +159,7 @@ std::string numberedBlockHint(const std::string& section, const std::string& key
       continue;
     }
     const int i = std::stoi(n);  // at most two digits
+    if (i < 1 || i > kMaxHarmonicBlocks) continue;
     const std::string to = stem.back() == '_' ? stem.substr(0, stem.size() - 1) : stem;
     std::string where = "row " + n + " of `" + to + "`";
     if (to == "z") {

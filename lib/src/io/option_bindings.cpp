@@ -37,7 +37,7 @@ void addHarmonicBlockRows(OptionBindings<S>& b, bool plant) {
   };
   list("freq_radps", OptionKind::kVector, 0, 1e4,
        "frequency of each harmonic block [rad/s] (or give z)");
-  list("decay_per_s", OptionKind::kVector, 0, 1e3,
+  list("decay_per_s", OptionKind::kVector, 0, plant ? 1e3 : 1e4,
        "envelope decay rate of each block [1/s], with freq_radps (empty: 0)");
   list("z", OptionKind::kMatrix, -10, 10,
        std::string("the 2x2 transitions Z_i stacked (2N x 2), instead of freq_radps") +

@@ -25,9 +25,10 @@ const OptionBindings<PoseEstimatorOptions>& estimatorBindings();
 /// [observer]: the observer's own settings; unbound: enabled, its model (model, freq_radps,
 /// decay_per_s, z, m, channel, b_u), innovation, min_abs_cos.
 const OptionBindings<ObserverOptions>& observerBindings();
-/// [disturbance] before the harmonic blocks: the plant's channel and pose noise.
+/// [disturbance]: the plant's channel and pose noise; unbound: the harmonic blocks (z,
+/// freq_radps, decay_per_s, m, zeta0; setup/harmonic_blocks.hpp).
 const OptionBindings<DisturbanceOptions>& disturbanceBindings();
-/// [disturbance] after the harmonic blocks: the plant-only terms.
+/// [disturbance], after the harmonic blocks: the plant-only terms.
 const OptionBindings<UnmodeledDisturbance>& unmodeledDisturbanceBindings();
 /// [simulation].
 const OptionBindings<SimulationOptions>& simulationBindings();

@@ -105,12 +105,12 @@ int runController(const Config& config, const std::string& out_dir, const std::a
   Tracker tracker(config);
   const double T = tracker.period();
   const RunFolderLock folder(out_dir);  // creates out_dir
-  const bool record_timing = outputOptions(config).record_timing;
+  const OutputOptions written = outputOptions(config);
+  const bool record_timing = written.record_timing;
   // The usual run outputs (run.csv, run.rawlog, plots, metrics.json) from the controller's
   // view: the received pose stands for the robot's (unknown) true pose; the wall-clock
   // details of each period go to live.csv.
-  RunOutputWriter outputs(out_dir, config.effectiveIni(), outputOptions(config).rawlog,
-                          outputOptions(config).plots);
+  RunOutputWriter outputs(out_dir, config.effectiveIni(), written.rawlog, written.plots);
   const std::string live_csv = (std::filesystem::path(out_dir) / "live.csv").string();
   std::ofstream csv(live_csv);
   if (!csv) throw std::runtime_error("cannot write " + live_csv);

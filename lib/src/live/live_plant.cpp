@@ -92,8 +92,8 @@ int runPlant(const Config& config, const std::string& out_dir, const std::atomic
   Scenario s = buildScenario(config);
   DiffDrivePlant plant(s.plant, s.loop.period_s);
   const RunFolderLock folder(out_dir);
-  RunOutputWriter outputs(out_dir, config.effectiveIni(), outputOptions(config).rawlog,
-                          outputOptions(config).plots);
+  const OutputOptions written = outputOptions(config);
+  RunOutputWriter outputs(out_dir, config.effectiveIni(), written.rawlog, written.plots);
   TrackingMetricsAccumulator tracking(s.loop.period_s, s.steady_state_start_s);
   ZmqContext ctx;
   RemoteController remote(ls, ctx, s.loop.period_s, stop);

@@ -32,9 +32,12 @@ std::vector<HarmonicBlock> harmonicBlocksFromConfig(const Config& c, const Harmo
   const std::string& s = keys.section;
   const std::string where = c.source() + " [" + s + "] ";
   const bool has_f = c.isSet(s, "freq_radps"), has_z = c.isSet(s, "z");
+  if (keys.required && has_f == has_z) {
+    throw ConfigError(where + "model = own needs exactly one of freq_radps or z");
+  }
   if (has_f && has_z) throw ConfigError(where + "give either freq_radps or z, not both");
   if (c.isSet(s, "decay_per_s") && !has_f) {
-    throw ConfigError(where + "decay_per_s goes with freq_radps, not with z");
+    throw ConfigError(where + "decay_per_s needs freq_radps (a block given by z has no decay)");
   }
   if (!has_f && !has_z) {
     for (const char* key : {"m", "zeta0"}) {
@@ -90,7 +93,7 @@ std::vector<HarmonicBlock> harmonicBlocksFromConfig(const Config& c, const Harmo
 }
 
 std::vector<HarmonicBlock> disturbanceBlocksFromConfig(const Config& c, double T) {
-  return harmonicBlocksFromConfig(c, {"disturbance", true}, T);
+  return harmonicBlocksFromConfig(c, {"disturbance", true, false}, T);
 }
 
 }  // namespace agtrack

@@ -16,9 +16,12 @@ struct HarmonicBlockKeys {
   /// The plant's blocks: m is required and zeta0 is read (default [0.05 0] per block). The
   /// observer's own model: m defaults to [1 0] per block and the initial states are zero.
   bool plant = true;
+  /// At least one block: the section must give freq_radps or z ([observer] with model = own).
+  bool required = false;
 };
 
-/// The blocks the section defines; none when it gives neither freq_radps nor z. Throws
+/// The blocks the section defines; none when it gives neither freq_radps nor z (an error when
+/// `required`). Throws
 /// ConfigError naming the file, section and key for inconsistent sizes or a missing m.
 std::vector<HarmonicBlock> harmonicBlocksFromConfig(const Config& c, const HarmonicBlockKeys& keys,
                                                     double T);

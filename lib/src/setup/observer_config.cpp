@@ -47,12 +47,7 @@ ObserverBelief observerBeliefFromConfig(const Config& c) {
     b.allow_unstable = nominal.allow_unstable;
   } else {
     b.own = true;
-    const bool f = c.isSet("observer", "freq_radps"), z = c.isSet("observer", "z");
-    if (f == z) {
-      throw ConfigError(c.source() +
-                        " [observer] model = own needs exactly one of freq_radps or z");
-    }
-    b.blocks = harmonicBlocksFromConfig(c, {"observer", false}, T);
+    b.blocks = harmonicBlocksFromConfig(c, {"observer", false, true}, T);
     b.channel = channelOf(c.getString("observer", "channel"));
     b.direction = c.getVector("observer", "b_u");
   }

@@ -35,7 +35,7 @@ struct ControlContext {
   const DisturbanceForecast* forecast = nullptr;
 };
 
-/// Harmonic blocks whose estimates a step record can hold ([disturbance] z1..z12).
+/// Harmonic blocks whose estimates a step record can hold (rows of [disturbance] m).
 inline constexpr int kMaxHarmonics = 12;
 
 /// Per-step diagnostics every controller fills (zeros where a field does not apply).

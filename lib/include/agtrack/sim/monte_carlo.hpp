@@ -15,8 +15,8 @@ struct MonteCarloOptions {
   std::uint64_t seed = 1;
   double pose_offset_m = 0.0;       ///< std. deviation of the offset added to robot.x0 and y0 [m]
   double heading_offset_deg = 0.0;  ///< std. deviation of the offset added to robot.theta0_deg
-  /// Rotate each defined zeta0_i of the base config by its own uniform angle in [0, 2 pi): the
-  /// same harmonics at random phases.
+  /// Rotate each row of the base config's disturbance.zeta0 (default [0.05 0] per block) by its
+  /// own uniform angle in [0, 2 pi): the same harmonics at random phases.
   bool random_disturbance_phase = false;
   bool noise = false;  ///< a different simulation.seed per run (odometry and pose noise)
 
