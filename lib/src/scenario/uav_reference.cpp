@@ -47,14 +47,15 @@ Mission missionFromOptions(const UavOptions& u) {
   return Mission::hover(center, take);
 }
 
-FlightOptions flightOptionsFrom(const Config& c, const UavOptions& u, double duration_s) {
+FlightOptions flightOptionsFrom(const Config& c, const UavOptions& u, const SimulationOptions& sim,
+                                double duration_s) {
   FlightOptions f;
   f.params.mass_kg = u.mass_kg;
   f.params.max_thrust_n = 2.5 * f.params.mass_kg * f.params.gravity;  // thrust-to-weight 2.5
   f.integration_rate_hz = u.integration_rate_hz;
   f.output_rate_hz = u.output_rate_hz;
   f.duration_s = duration_s;
-  f.seed = static_cast<unsigned>(simulationOptions(c).seed);
+  f.seed = static_cast<unsigned>(sim.seed);
   f.max_tilt_deg = u.max_tilt_deg;
   f.yaw_mode = u.yaw == UavYaw::kFixed ? YawMode::kFixed : YawMode::kFaceTravel;
   // Multi-harmonic wind (eq. 14 style): one row of amplitudes per frequency.
@@ -89,7 +90,8 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
                       ": must divide integration_rate_hz = " + std::to_string(integration));
   }
   // Fly past the end of the run so the MPC preview (up to a few seconds) stays defined.
-  const double duration = simulationOptions(c).duration_s + 10.0;
+  const SimulationOptions sim = simulationOptions(c);
+  const double duration = sim.duration_s + 10.0;
   if (duration * output > static_cast<double>(kMaxPathSamples)) {
     throw ConfigError(c.source() + " [uav] output_rate_hz = " + std::to_string(output) +
                       " over (simulation.duration_s + 10 s) logs " +
@@ -98,8 +100,8 @@ std::unique_ptr<SampledReference> buildQuadrotorReference(const Config& c,
   }
   try {
     const Mission mission = missionFromOptions(u);
-    const FlightLog log = simulateFlight(mission, flightOptionsFrom(c, u, duration));
-    if (mission.duration() < simulationOptions(c).duration_s) {
+    const FlightLog log = simulateFlight(mission, flightOptionsFrom(c, u, sim, duration));
+    if (mission.duration() < sim.duration_s) {
       warnings.push_back("the UAV mission ends at t = " + std::to_string(mission.duration()) +
                          " s, before simulation.duration_s; the UAV then hovers");
     }

@@ -47,12 +47,13 @@ std::vector<HarmonicBlock> harmonicBlocksFromConfig(const Config& c, const Harmo
     }
     return {};
   }
-  if (has_z && c.getMatrix(s, "z").rows() % 2 != 0) {
-    throw ConfigError(where + "z has " + count(c.getMatrix(s, "z").rows(), "rows") +
+  const Eigen::VectorXd f = has_f ? c.getVector(s, "freq_radps") : Eigen::VectorXd();
+  const Eigen::MatrixXd z = has_z ? c.getMatrix(s, "z") : Eigen::MatrixXd();
+  if (z.rows() % 2 != 0) {
+    throw ConfigError(where + "z has " + count(z.rows(), "rows") +
                       ": expected the 2x2 blocks stacked (2 rows each)");
   }
-  const Eigen::Index n =
-      has_f ? c.getVector(s, "freq_radps").size() : c.getMatrix(s, "z").rows() / 2;
+  const Eigen::Index n = has_f ? f.size() : z.rows() / 2;
   if (n > kMaxHarmonicBlocks) {
     throw ConfigError(where + "the model has " + count(n, "blocks") + "; at most " +
                       std::to_string(kMaxHarmonicBlocks));
@@ -66,7 +67,6 @@ std::vector<HarmonicBlock> harmonicBlocksFromConfig(const Config& c, const Harmo
                  : Eigen::MatrixXd::Zero(n, 2);
   std::vector<HarmonicBlock> blocks;
   if (has_f) {
-    const Eigen::VectorXd f = c.getVector(s, "freq_radps");
     Eigen::VectorXd decay = Eigen::VectorXd::Zero(n);
     if (c.isSet(s, "decay_per_s")) {
       decay = c.getVector(s, "decay_per_s");
@@ -81,7 +81,6 @@ std::vector<HarmonicBlock> harmonicBlocksFromConfig(const Config& c, const Harmo
     }
     return blocks;
   }
-  const Eigen::MatrixXd z = c.getMatrix(s, "z");
   for (Eigen::Index i = 0; i < n; ++i) {
     HarmonicBlock b;
     b.Z = z.block<2, 2>(2 * i, 0);
