@@ -118,39 +118,15 @@ class OptionBindings {
   template <class M>
   OptionBindings& matrix(const char* key, M S::*member, double lo, double hi, const char* help) {
     constexpr bool kVector = M::ColsAtCompileTime == 1;
-    OptionDef d = row(key, kVector ? OptionKind::kVector : OptionKind::kMatrix, help);
-    d.rows = M::RowsAtCompileTime;
-    d.cols = kVector ? 0 : M::ColsAtCompileTime;
-    d.min = lo;
-    d.max = hi;
-    return add(
-        d, [member](const S& s) { return formatOptionMatrix(s.*member, kVector); },
-        [member](const Config& c, const OptionDef& def, S& s) {
-          if constexpr (kVector) {
-            s.*member = c.getVector(def.section, def.key);
-          } else {
-            s.*member = c.getMatrix(def.section, def.key);
-          }
-        });
+    return eigen(key, member, kVector, M::RowsAtCompileTime, kVector ? 0 : M::ColsAtCompileTime, lo,
+                 hi, help);
   }
 
   /// A list of any length: a vector (cols = 0) or a matrix of `cols` columns and any number of
   /// rows (at most kMaxListRows), every entry in [lo, hi].
   OptionBindings& list(const char* key, Eigen::MatrixXd S::*member, int cols, double lo, double hi,
                        const char* help) {
-    OptionDef d = row(key, cols == 0 ? OptionKind::kVector : OptionKind::kMatrix, help);
-    d.cols = cols;
-    d.min = lo;
-    d.max = hi;
-    return add(
-        d, [member, cols](const S& s) { return formatOptionMatrix(s.*member, cols == 0); },
-        [member, cols](const Config& c, const OptionDef& def, S& s) {
-          if (cols == 0) {
-            s.*member = c.getVector(def.section, def.key);
-          } else {
-            s.*member = c.getMatrix(def.section, def.key);
-          }
-        });
+    return eigen(key, member, cols == 0, 0, cols, lo, hi, help);
   }
 
   /// A row whose value is no member of S (read where it is used); declared here so that the
@@ -226,6 +202,33 @@ class OptionBindings {
 
   OptionDef row(const char* key, OptionKind kind, const char* help) const {
     return optionRow(section_, key, kind, "", help);
+  }
+
+  // A vector or matrix row of `rows` x `cols` (0: any number) entries in [lo, hi].
+  template <class M>
+  OptionBindings& eigen(const char* key, M S::*member, bool vector, int rows, int cols, double lo,
+                        double hi, const char* help) {
+    OptionDef d = row(key, vector ? OptionKind::kVector : OptionKind::kMatrix, help);
+    d.rows = rows;
+    d.cols = cols;
+    d.min = lo;
+    d.max = hi;
+    return add(
+        d, [member, vector](const S& s) { return formatOptionMatrix(s.*member, vector); },
+        [member, vector](const Config& c, const OptionDef& def, S& s) {
+          // A fixed-size member is read in the form of its shape; a dynamic one as the row says.
+          constexpr int kCols = M::ColsAtCompileTime;
+          if constexpr (kCols == 1) {
+            s.*member = c.getVector(def.section, def.key);
+          } else if constexpr (kCols != Eigen::Dynamic) {
+            s.*member = c.getMatrix(def.section, def.key);
+          } else if (vector) {
+            s.*member = c.getVector(def.section, def.key);
+          } else {
+            s.*member = c.getMatrix(def.section, def.key);
+          }
+          (void)vector;  // not needed for a fixed-size member
+        });
   }
 
   OptionBindings& add(OptionDef d, Formatter format, Reader read) {
